@@ -17,6 +17,9 @@ PLOT_KEYS = ("x", "y", "series", "name", "xlabel", "ylabels")
 # Set by the runner for every run, never by the campaign file.
 RESERVED = ("seed", "out", "quiet")
 MAX_SEED = 2147483647
+# Grid points x seeds: each run is one process and one results folder; a file that expands into
+# more is a mistake (seeds = 2147483647 would take hours to even list).
+MAX_RUNS = 100000
 
 
 @dataclasses.dataclass(frozen=True)
@@ -94,6 +97,11 @@ def load(path, out=None):
         raise CampaignError(f"{path}: cannot read the campaign file: {e.strerror}")
     except tomllib.TOMLDecodeError as e:
         raise CampaignError(f"{path}: not a TOML file: {e}")
+    except UnicodeDecodeError as e:
+        raise CampaignError(f"{path}: not a TOML file: byte {e.object[e.start]:#04x} at offset "
+                            f"{e.start} is not UTF-8")
+    except RecursionError:
+        raise CampaignError(f"{path}: not a TOML file: arrays or tables nested too deeply")
     for key in data:
         if key not in TOP_LEVEL:
             fail(key, f"unknown key (expected one of {', '.join(TOP_LEVEL)})")
@@ -108,6 +116,8 @@ def load(path, out=None):
     if isinstance(seeds, int):
         if not 1 <= seeds <= MAX_SEED:
             fail("seeds", f"a count must be >= 1, got {seeds}")
+        if seeds > MAX_RUNS:
+            fail("seeds", f"{seeds} seeds, more than the {MAX_RUNS} runs a campaign may hold")
         seeds = list(range(1, seeds + 1))
     elif isinstance(seeds, list):
         if not seeds:
@@ -163,6 +173,13 @@ def load(path, out=None):
             texts.append(text)
         axes[name] = texts
 
+    count = len(seeds)
+    for texts in axes.values():
+        count *= len(texts)
+    if count > MAX_RUNS:
+        fail("grid", f"{count} runs (grid points x seeds), more than the {MAX_RUNS} a campaign may "
+                     "hold: split it into several campaigns")
+
     plot = data.get("plot", {})
     if not isinstance(plot, dict):
         fail("plot", "must be a table ([plot])")
@@ -170,9 +187,10 @@ def load(path, out=None):
         if key not in PLOT_KEYS:
             fail(f"plot.{key}", f"unknown key (expected one of {', '.join(PLOT_KEYS)})")
     if plot:
-        if plot.get("x") not in axes:
+        if not isinstance(plot.get("x"), str) or plot["x"] not in axes:
             fail("plot.x", f"{plot.get('x')!r} is not a grid axis ({', '.join(axes)})")
-        if "series" in plot and (plot["series"] not in axes or plot["series"] == plot["x"]):
+        if "series" in plot and (not isinstance(plot["series"], str) or plot["series"] not in axes
+                                 or plot["series"] == plot["x"]):
             fail("plot.series", f"{plot['series']!r} is not another grid axis")
         y = plot.get("y")
         y = [y] if isinstance(y, str) else y

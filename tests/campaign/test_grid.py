@@ -94,6 +94,16 @@ class BadFiles(unittest.TestCase):
         (BASE + '[plot]\nx = "y"\ny = "summary.pdr"\n', "plot.x: 'y' is not a grid axis"),
         (BASE + '[plot]\nx = "x"\n', "plot.y: give a KPI"),
         (BASE.replace("seeds = 2", "seeds = 2 2"), "not a TOML file"),
+        # Found by tests/fuzz/campaign_fuzz.py: each was a Python traceback or a hang.
+        (BASE + '[plot]\nx = ["x"]\ny = "summary.pdr"\n', "plot.x: ['x'] is not a grid axis"),
+        (BASE + '[plot]\nx = "x"\nseries = ["label"]\ny = "summary.pdr"\n',
+         "plot.series: ['label'] is not another grid axis"),
+        (BASE.replace("[1, 2, 3]", "[" * 2000 + "]" * 2000), "nested too deeply"),
+        # 2^31 - 1 seeds: listing them took minutes and gigabytes; 100000 is the bound.
+        (BASE.replace("seeds = 2", "seeds = 2147483647"),
+         "seeds: 2147483647 seeds, more than the 100000 runs"),
+        # 3 x 2 x 20000 = 120000 runs > 100000.
+        (BASE.replace("seeds = 2", "seeds = 20000"), "grid: 120000 runs (grid points x seeds)"),
     ]
 
     def test_rejected_before_anything_runs(self):
@@ -109,6 +119,24 @@ class BadFiles(unittest.TestCase):
                 self.assertFalse(os.path.exists(os.path.join(folder, "out")))
                 # status: 2 for a bad file too (and only then).
                 self.assertEqual(helpers.campaign(["status", path]).returncode, 2)
+
+    def test_not_utf8(self):
+        # Found by the fuzzer: a byte that is not UTF-8 was a UnicodeDecodeError traceback.
+        folder = helpers.fresh_dir()
+        path = os.path.join(folder, "campaign.toml")
+        with open(path, "wb") as f:
+            f.write(BASE.encode().replace(b'"fake"', b'"fa\x88ke"'))
+        r = helpers.campaign(["run", path])
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertEqual(r.stderr.strip(), f"skyroad: error: {path}: not a TOML file: byte 0x88 "
+                                           "at offset 14 is not UTF-8")
+
+    def test_largest_campaign_expands(self):
+        # The bound itself is allowed: 100000 seeds at one grid point.
+        c = spec.load(helpers.write(helpers.fresh_dir(),
+                                    BASE.split("[grid]")[0].replace("seeds = 2", "seeds = 100000")
+                                    + "[grid]\nx = [1]\n"))
+        self.assertEqual(len(c.runs()), spec.MAX_RUNS)
 
     def test_missing_file(self):
         r = helpers.campaign(["status", "/nonexistent/c.toml"])
