@@ -1,11 +1,13 @@
 #include "sumo-bridge/native/demand.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <map>
 #include <random>
 
 #include "core/error.h"
+#include "core/limits.h"
 #include "sumo-bridge/native/xml-source.h"
 
 namespace skyroad {
@@ -14,6 +16,16 @@ namespace native {
 namespace {
 
 constexpr double kDay = 86400.0;  // [s] SUMO's default end of a flow
+// Bounds of the demand, as for --cars (core/limits.h): every vehicle is kept in memory before the
+// run, so a flow with period 1e-6 s would otherwise fill the memory instead of failing.
+constexpr std::size_t kMaxVehicles = static_cast<std::size_t>(kMaxCars);
+constexpr int kMaxRepeat = 100000;
+constexpr std::size_t kMaxRouteEdges = 1000000;
+
+[[noreturn]] void TooMany(const XmlSource& xml, const pugi::xml_node& node) {
+  xml.Fail(node, "the route files insert more than " + std::to_string(kMaxVehicles) +
+                     " vehicles (the largest demand skyroad accepts, as for --cars)");
+}
 
 struct Reader {
   const RoadNetwork& net;
@@ -124,7 +136,11 @@ struct Reader {
       edges.push_back(e);
     }
     if (edges.empty()) xml.Fail(node, "route without edges");
-    const int repeat = static_cast<int>(xml.Number(node, "repeat", 0));
+    const int repeat = xml.Integer(node, "repeat", 0, 0, kMaxRepeat);
+    if (edges.size() * (static_cast<std::size_t>(repeat) + 1) > kMaxRouteEdges) {
+      xml.Fail(node,
+               "the repeated route has more than " + std::to_string(kMaxRouteEdges) + " edges");
+    }
     const std::vector<int> once = edges;
     for (int r = 0; r < repeat; ++r) edges.insert(edges.end(), once.begin(), once.end());
     return std::make_shared<const std::vector<int>>(std::move(edges));
@@ -156,7 +172,9 @@ struct Reader {
     } else {
       d.speedKind = DepartSpeed::kGiven;
       d.speed = xml.Number(node, "departSpeed", 0.0);
-      if (d.speed < 0.0) xml.Fail(node, "departSpeed must be >= 0");
+      if (!(d.speed >= 0.0 && std::isfinite(d.speed))) {
+        xml.Fail(node, "departSpeed must be >= 0 and finite");
+      }
     }
     const std::string lane = node.attribute("departLane").as_string("first");
     static const std::map<std::string, DepartLane> lanes = {{"first", DepartLane::kFirst},
@@ -169,7 +187,7 @@ struct Reader {
       d.laneKind = it->second;
     } else {
       d.laneKind = DepartLane::kGiven;
-      d.lane = static_cast<int>(xml.Number(node, "departLane", 0));
+      d.lane = xml.Integer(node, "departLane", 0, 0, 4096);
       const auto& first = net.edges[static_cast<std::size_t>(d.route->front())];
       if (d.lane < 0 || d.lane >= static_cast<int>(first.lanes.size())) {
         xml.Fail(node, "departLane " + lane + " does not exist on edge " + first.id);
@@ -179,7 +197,7 @@ struct Reader {
       const Lane& l = net.lanes[static_cast<std::size_t>(
           net.edges[static_cast<std::size_t>(d.route->front())].lanes[0])];
       if (d.pos < 0.0) d.pos += l.length;  // SUMO: negative positions count from the lane end
-      if (d.pos < 0.0 || d.pos > l.length) xml.Fail(node, "departPos outside the first edge");
+      if (!(d.pos >= 0.0 && d.pos <= l.length)) xml.Fail(node, "departPos outside the first edge");
     }
   }
 
@@ -223,8 +241,12 @@ struct Reader {
           d.route->begin() + static_cast<std::ptrdiff_t>(index), d.route->end());
     }
     d.time = xml.RequiredNumber(node, "depart");
+    if (!(d.time >= 0.0 && d.time <= kMaxSimTime)) {
+      xml.Fail(node, "depart must be a time in [0, " + std::to_string(kMaxSimTime) + "] s");
+    }
     ReadDepartAttributes(xml, node, d);
     d.order = order++;
+    if (demand.departures.size() >= kMaxVehicles) TooMany(xml, node);
     demand.departures.push_back(d);
   }
 
@@ -240,13 +262,16 @@ struct Reader {
     ReadDepartAttributes(xml, node, d);
     const double begin = xml.Number(node, "begin", 0.0);
     double stop = xml.Number(node, "end", node.attribute("number") ? -1.0 : kDay);
+    if (!(begin >= 0.0 && begin <= kMaxSimTime) || std::isnan(stop)) {
+      xml.Fail(node, "begin and end must be times in [0, " + std::to_string(kMaxSimTime) + "] s");
+    }
     const int given = (node.attribute("period") ? 1 : 0) + (node.attribute("probability") ? 1 : 0) +
                       (node.attribute("vehsPerHour") ? 1 : 0) +
                       (node.attribute("number") && node.attribute("end") ? 1 : 0);
     if (given != 1 && !(given == 0 && node.attribute("number"))) {
       xml.Fail(node, "give exactly one of period, vehsPerHour, probability, or number with end");
     }
-    const int number = static_cast<int>(xml.Number(node, "number", -1));
+    const int number = xml.Integer(node, "number", -1, 0, static_cast<int>(kMaxCars));
     std::vector<double> times;
     if (node.attribute("probability")) {
       const double p = xml.Number(node, "probability", 0.0);
@@ -257,6 +282,7 @@ struct Reader {
            t < std::min(stop, end) && (number < 0 || static_cast<int>(times.size()) < number);
            t += 1.0) {
         if (draw(rng)) times.push_back(t);
+        if (demand.departures.size() + times.size() > kMaxVehicles) TooMany(xml, node);
       }
     } else {
       double period = 0.0;
@@ -264,11 +290,14 @@ struct Reader {
       if (node.attribute("vehsPerHour")) period = 3600.0 / xml.Number(node, "vehsPerHour", 0.0);
       if (period == 0.0 && number > 0 && stop > begin) period = (stop - begin) / number;
       if (period == 0.0 && number > 0) period = 1.0;  // number without end: SUMO's default period
-      if (!(period > 0.0)) xml.Fail(node, "the flow's period must be > 0");
+      if (!(period > 0.0 && std::isfinite(period))) {
+        xml.Fail(node, "the flow's period must be > 0 and finite");
+      }
       for (int k = 0;; ++k) {
         const double t = begin + k * period;
         if ((stop >= 0.0 && t >= stop) || t > end || (number >= 0 && k >= number)) break;
         times.push_back(t);
+        if (demand.departures.size() + times.size() > kMaxVehicles) TooMany(xml, node);
       }
     }
     for (std::size_t k = 0; k < times.size(); ++k) {

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "core/error.h"
+#include "core/limits.h"
 #include "sumo-bridge/native/xml-source.h"
 
 namespace skyroad {
@@ -13,6 +14,9 @@ namespace native {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+// Largest lane, request or link index of a net-file (netconvert's junctions have at most a few
+// hundred links; the request bit strings are indexed by it).
+constexpr int kMaxIndex = 4096;
 
 // Attributes that only describe geometry, naming or how netconvert built the net.
 #define SKYROAD_NET_ROOT_ATTRIBUTES                                                                \
@@ -60,7 +64,7 @@ void ReadLane(const XmlSource& xml, const pugi::xml_node& node, int edge, RoadNe
   Lane lane;
   lane.id = xml.Required(node, "id");
   lane.edge = edge;
-  lane.index = static_cast<int>(xml.RequiredNumber(node, "index"));
+  lane.index = xml.RequiredInteger(node, "index", 0, kMaxIndex);
   lane.speed = xml.RequiredNumber(node, "speed");
   lane.length = xml.RequiredNumber(node, "length");
   lane.width = xml.Number(node, "width", 3.2);
@@ -70,7 +74,16 @@ void ReadLane(const XmlSource& xml, const pugi::xml_node& node, int edge, RoadNe
   if (!ParseShape(xml.Required(node, "shape"), xyz) || xyz.size() < 6) {
     xml.Fail(node, "shape must have at least two x,y points");
   }
-  if (!(lane.speed > 0.0) || !(lane.length > 0.0)) xml.Fail(node, "speed and length must be > 0");
+  if (!(lane.speed > 0.0 && std::isfinite(lane.speed)) ||
+      !(lane.length > 0.0 && std::isfinite(lane.length)) || !(lane.width >= 0.0)) {
+    xml.Fail(node, "speed and length must be > 0 and finite, width >= 0");
+  }
+  for (const double v : xyz) {
+    if (!(std::abs(v) <= kMaxCoordinate)) {
+      xml.Fail(node, "shape coordinate " + std::to_string(v) + " outside +-" +
+                         std::to_string(kMaxCoordinate) + " m (docs/limits.md)");
+    }
+  }
   double arc = 0.0;
   for (std::size_t i = 0; i < xyz.size(); i += 3) {
     const Vec3 p(xyz[i], xyz[i + 1], xyz[i + 2]);
@@ -130,8 +143,7 @@ void ReadJunction(const XmlSource& xml, const pugi::xml_node& node, RoadNetwork&
     const std::string name = child.name();
     if (name == "request") {
       xml.CheckAttributes(child, {"index", "response", "foes", "cont"});
-      const int i = static_cast<int>(xml.RequiredNumber(child, "index"));
-      if (i < 0 || i > 4096) xml.Fail(child, "request index out of range");
+      const int i = xml.RequiredInteger(child, "index", 0, kMaxIndex);
       if (static_cast<int>(junction.responses.size()) <= i) {
         junction.responses.resize(i + 1);
         junction.foeStrings.resize(i + 1);
@@ -307,7 +319,7 @@ RoadNetwork ReadRoadNetwork(const std::string& path) {
       auto it = lightIndex.find(tl);
       if (it == lightIndex.end()) xml.Fail(node, "unknown traffic light " + tl);
       link.tls = it->second;
-      link.tlsIndex = static_cast<int>(xml.RequiredNumber(node, "linkIndex"));
+      link.tlsIndex = xml.RequiredInteger(node, "linkIndex", 0, kMaxIndex);
     }
     const bool fromInternal = net.edges[static_cast<std::size_t>(net.lanes[from].edge)].internal;
     if (!fromInternal && link.via < 0 &&

@@ -1,6 +1,7 @@
 #include "sumo-bridge/native/xml-source.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -73,6 +74,26 @@ double XmlSource::Number(const pugi::xml_node& node, const char* name, double fa
 double XmlSource::RequiredNumber(const pugi::xml_node& node, const char* name) const {
   Required(node, name);
   return Number(node, name, 0.0);
+}
+
+int XmlSource::Integer(const pugi::xml_node& node, const char* name, int fallback, int lo,
+                       int hi) const {
+  const pugi::xml_attribute a = node.attribute(name);
+  if (!a) return fallback;
+  const char* text = a.value();
+  char* end = nullptr;
+  errno = 0;
+  const long long v = std::strtoll(text, &end, 10);
+  if (end == text || *end != '\0' || errno == ERANGE || v < lo || v > hi) {
+    Fail(node, std::string("attribute ") + name + "=\"" + text + "\" is not an integer in [" +
+                   std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  }
+  return static_cast<int>(v);
+}
+
+int XmlSource::RequiredInteger(const pugi::xml_node& node, const char* name, int lo, int hi) const {
+  Required(node, name);
+  return Integer(node, name, 0, lo, hi);
 }
 
 bool ParseShape(const std::string& text, std::vector<double>& xyz) {

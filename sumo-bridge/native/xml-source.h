@@ -35,6 +35,11 @@ class XmlSource {
   double Number(const pugi::xml_node& node, const char* name, double fallback) const;
   /// A required number attribute.
   double RequiredNumber(const pugi::xml_node& node, const char* name) const;
+  /// An integer attribute in [lo, hi], `fallback` if absent; throws naming the attribute, its
+  /// value and the range when it is not a whole number in range.
+  int Integer(const pugi::xml_node& node, const char* name, int fallback, int lo, int hi) const;
+  /// A required integer attribute in [lo, hi].
+  int RequiredInteger(const pugi::xml_node& node, const char* name, int lo, int hi) const;
 
  private:
   std::string m_path;

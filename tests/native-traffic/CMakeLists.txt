@@ -13,3 +13,7 @@ skyroad_test(test-native-scenarios
   SOURCES ${PROJECT_SOURCE_DIR}/tests/scenarios/command.cc scenarios-test.cc
   LIBS skyroad-scenarios nlohmann_json::nlohmann_json)
 add_dependencies(test-native-scenarios skyroad)
+# Inputs the fuzz targets of the native readers found (tests/fuzz/native-*-fuzz.cc).
+skyroad_test(test-native-fuzz-findings
+  SOURCES fuzz-findings-test.cc
+  LIBS skyroad-sumo-bridge)
