@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets of tests/fuzz with clang (ASan + UBSan) in build-fuzz/ and runs
-# each for SECONDS seconds (default 60) on a copy of its seed corpus (tests/fuzz/corpus/NAME).
+# each for SECONDS seconds (default 60) on a copy of its seed corpus (tests/fuzz/corpus/NAME);
+# the campaign files (Python) by tests/fuzz/campaign_fuzz.py the same way.
 # Exits non-zero if any target finds a crash, a leak or undefined behaviour; the input that did it
 # is left in build-fuzz/findings/NAME/ (turn it into a test, then fix).
 #   scripts/fuzz.sh [SECONDS] [TARGET...]
@@ -26,12 +27,20 @@ for name in "${targets[@]}"; do
   mkdir -p "$work" "$findings"
   cp -n "$here/tests/fuzz/corpus/$name/"* "$work/" 2>/dev/null || true
   echo "fuzz $name: ${seconds} s"
-  if ! "$build/tests/fuzz/fuzz-$name" -max_total_time="$seconds" -max_len=4096 -timeout=10 \
-      -print_final_stats=1 -artifact_prefix="$findings/" "$work" >"$build/$name.log" 2>&1; then
+  if [ "$name" = campaign ]; then
+    # The campaign files are read by Python (scripts/campaign): a seeded mutation fuzzer.
+    run=(/usr/bin/python3 "$here/tests/fuzz/campaign_fuzz.py" --seconds="$seconds"
+         --findings="$findings" "$work")
+  else
+    run=("$build/tests/fuzz/fuzz-$name" -max_total_time="$seconds" -max_len=4096 -timeout=10
+         -print_final_stats=1 -artifact_prefix="$findings/" "$work")
+  fi
+  if ! "${run[@]}" >"$build/$name.log" 2>&1; then
     failed+=("$name")
     tail -40 "$build/$name.log"
   else
-    grep -E "^stat::number_of_executed_units|^Done" "$build/$name.log" | tr '\n' ' '; echo
+    grep -aE "^stat::number_of_executed_units|^Done|^campaign fuzz" "$build/$name.log" | tr '\n' ' '
+    echo
   fi
 done
 if [ ${#failed[@]} -gt 0 ]; then

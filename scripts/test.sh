@@ -11,12 +11,19 @@ if [ "${1:-}" = "--sanitize" ]; then
   shift
   build="$here/build-sanitize"
   "$here/scripts/setup.sh"
+  # -O1 -g1: line tables are all a sanitizer report needs; compiles far faster than -O2 -g.
   cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSKYROAD_SANITIZE=ON \
-    -DSKYROAD_BUILD_BENCH=OFF >/dev/null
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DSKYROAD_BUILD_BENCH=OFF >/dev/null
   cmake --build "$build" -j "$(nproc 2>/dev/null || echo 2)"
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:detect_stack_use_after_return=0
   export LSAN_OPTIONS="suppressions=$here/tests/sanitizers/lsan.supp:print_suppressions=0"
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+  # Left out of the sanitizer run (regular expression for ctest -E), each for its reason:
+  # viewer.Browser and viewer.PlotScene run node + chromium and Debian's Python on the replay
+  # files, no code of ours is in those processes (viewer.MakeRuns, which writes the files with
+  # skyroad, does run).
+  sanitize_exclude='^viewer\.(Browser|PlotScene)$'
+  set -- -E "$sanitize_exclude" "$@"
 else
   "$here/scripts/build.sh"
 fi

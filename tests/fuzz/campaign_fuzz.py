@@ -9,7 +9,7 @@ findings folder (turn it into a test in tests/campaign/test_grid.py, then fix).
   python3 tests/fuzz/campaign_fuzz.py [--seconds=S] [--runs=N] [--seed=K] [--findings=DIR]
                                       [CORPUS_DIR...]
 
-Without a corpus folder, the seed inputs are tests/fuzz/corpus/campaign/ and campaigns/*.toml.
+The seed inputs: the corpus folders (default tests/fuzz/corpus/campaign/) and campaigns/*.toml.
 Stops at the first finding (exit 1) or when S seconds or N inputs are done (exit 0).
 """
 import argparse
@@ -130,8 +130,7 @@ def main():
     files = []
     for d in args.corpus or [os.path.join(HERE, "corpus", "campaign")]:
         files += sorted(glob.glob(os.path.join(d, "*")))
-    if not args.corpus:
-        files += sorted(glob.glob(os.path.join(ROOT, "campaigns", "*.toml")))
+    files += sorted(glob.glob(os.path.join(ROOT, "campaigns", "*.toml")))
     pool = [open(f, "rb").read() for f in files]
     if not pool:
         sys.exit("campaign fuzz: no seed inputs")
