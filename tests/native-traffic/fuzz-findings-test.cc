@@ -1,5 +1,6 @@
-// Inputs the fuzz targets of the native model's readers (tests/fuzz/native-net-fuzz.cc,
-// native-routes-fuzz.cc) found, or that their review found alongside: each was undefined behaviour
+// Inputs found while writing the fuzz targets of the native model's readers
+// (tests/fuzz/native-net-fuzz.cc, native-routes-fuzz.cc), by reading the code they drive (the
+// targets' own runs have found nothing yet): each was undefined behaviour
 // (a double out of int's range cast to int), an unbounded allocation or loop, or a NaN accepted
 // as a time, speed or position. Each now gives one Error naming the file, the line and the element.
 #include <gtest/gtest.h>
