@@ -2,16 +2,24 @@
 # Memory over a paper-length run: 30 simulated minutes of v2v-broadcast (100 cars) and of
 # aerial-base-station (25 UEs), the packet logs off (a 30-minute packets.csv is gigabytes).
 # The resident set size (VmRSS) of the skyroad process is sampled every PERIOD seconds of wall
-# time together with the simulated time of its latest progress line; the table gives the RSS
-# at the start (10 % of the simulated time, after set-up), the middle (50 %) and the end, and
-# the peak.      usage: bench/soak.sh [SIM_TIME] [PERIOD]      BUILD=... picks another build folder
+# time together with the simulated time of its latest progress line; the table gives the
+# anonymous part (RssAnon, the heap) at the start (10 % of the simulated time, after set-up), the middle (50 %) and the end, and
+# the peak. The two runs go side by side (RSS does not depend on the load).
+#   usage: bench/soak.sh [SIM_TIME] [PERIOD]      BUILD=... picks another build folder; WORK=DIR
+#   keeps the samples (DIR/*.samples: simulated time [s], VmRSS [kB], RssAnon [kB]) to look at
+#   while it runs
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${BUILD:-$here/build}
 sim=${1:-1800}
 period=${2:-5}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+if [ -n "${WORK:-}" ]; then
+  work=$WORK
+  mkdir -p "$work"
+else
+  work=$(mktemp -d)
+  trap 'rm -rf "$work"' EXIT
+fi
 
 soak() {  # NAME ARGS... : prints one table row
   local name=$1
@@ -23,15 +31,20 @@ soak() {  # NAME ARGS... : prints one table row
   local pid=$!
   while kill -0 "$pid" 2>/dev/null; do
     local rss t
-    rss=$(awk '/^VmRSS:/ {print $2}' "/proc/$pid/status" 2>/dev/null || true)
-    t=$(grep -o 't = [0-9.]*' "$work/$name.progress" 2>/dev/null | tail -1 | awk '{print $3}')
+    # VmRSS and RssAnon [kB]: the anonymous part (heap) is what grows with a leak; the file-backed
+    # part (binary, libraries) shrinks when a busy machine evicts page cache.
+    rss=$(awk '/^VmRSS:/ {r = $2} /^RssAnon:/ {a = $2} END {if (r) print r, a}' \
+      "/proc/$pid/status" 2>/dev/null || true)
+    # No progress line yet is not an error (set -e with pipefail would end the sampler).
+    t=$( (grep -o 't = [0-9.]*' "$work/$name.progress" 2>/dev/null || true) | tail -1 | awk '{print $3}')
     [ -n "$rss" ] && [ -n "$t" ] && echo "$t $rss" >>"$samples"
     sleep "$period"
   done
   wait "$pid"
   /usr/bin/python3 - "$samples" "$sim" "$name" "$work/$name/run.json" <<'PY'
 import json, sys
-rows = [tuple(map(float, l.split())) for l in open(sys.argv[1]) if l.strip()]
+# simulated time [s], VmRSS [kB], RssAnon [kB]; the table gives RssAnon (heap)
+rows = [(lambda f: (f[0], f[2]))(list(map(float, l.split()))) for l in open(sys.argv[1]) if l.strip()]
 sim = float(sys.argv[2])
 run = json.load(open(sys.argv[4]))
 def at(fraction):  # the first sample at or after this share of the simulated time
@@ -50,7 +63,9 @@ PY
 
 echo "Simulated time $sim s, RSS sampled every $period s of wall time ($(date -u +%F))."
 echo
-echo "| run | wall [s] | RSS start [MB] | RSS middle [MB] | RSS end [MB] | peak [MB] | end vs middle |"
+echo "| run | wall [s] | RssAnon start [MB] | middle [MB] | end [MB] | peak [MB] | end vs middle |"
 echo "|---|---|---|---|---|---|---|"
-soak v2v-broadcast-100-cars v2v-broadcast --cars=100
-soak aerial-base-station-25-ues aerial-base-station --ues=25
+soak v2v-broadcast-100-cars v2v-broadcast --cars=100 >"$work/row-1" &
+soak aerial-base-station-25-ues aerial-base-station --ues=25 >"$work/row-2" &
+wait
+cat "$work/row-1" "$work/row-2"

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <unordered_map>
 
 #include "core/building-geometry.h"
@@ -106,6 +107,11 @@ const std::vector<Building>& Environment::Buildings() const {
 }
 
 LinkTrace Environment::Trace(const Vec3& a, const Vec3& b) const {
+  return TraceWithin(a, b, 0.0, 0.0, std::numeric_limits<double>::infinity());
+}
+
+LinkTrace Environment::TraceWithin(const Vec3& a, const Vec3& b, double betaDb, double gammaDbPerM,
+                                   double budgetDb) const {
   LinkTrace trace;
   if (!m_impl || m_impl->buildings.empty()) return trace;
   const Impl& s = *m_impl;
@@ -125,6 +131,10 @@ LinkTrace Environment::Trace(const Vec3& a, const Vec3& b) const {
     const Building& building = s.buildings[k];
     if (!MeetsBox(s.boxes[k], building.base, building.roof, a, d)) continue;
     Accumulate(building, k, a, b, trace);
+    if (trace.walls * betaDb + trace.insideDistance * gammaDbPerM > budgetDb) {
+      trace.exceeded = true;
+      break;
+    }
   }
   return trace;
 }

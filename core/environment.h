@@ -34,6 +34,9 @@ struct LinkTrace {
   double insideDistance = 0.0;  ///< d_obs [m]: 3D length of the link inside buildings
   std::vector<std::size_t>
       buildings;  ///< indices (into Environment::Buildings()) of buildings hit, ascending
+  /// Set by Environment::TraceWithin() when it stopped early: the counts are then partial (a
+  /// lower bound, already above the budget).
+  bool exceeded = false;
 };
 
 enum class IndexKind;
@@ -60,6 +63,13 @@ class Environment {
   /// Traces the segment a-b through every building (indexed 2D candidates, then the elevation
   /// profile per building).
   LinkTrace Trace(const Vec3& a, const Vec3& b) const;
+  /// Trace() that stops as soon as the obstacle term N betaDb + d_obs gammaDbPerM [dB] exceeds
+  /// `budgetDb` (then `exceeded` is set and the counts are partial, a lower bound: the term only
+  /// grows with each building). Otherwise the result equals Trace()'s. A link is culled, or NLOS,
+  /// at its first building(s) instead of after all of them (betaDb = 1, gammaDbPerM = 0,
+  /// budgetDb = 0.5: stop at the first wall).
+  LinkTrace TraceWithin(const Vec3& a, const Vec3& b, double betaDb, double gammaDbPerM,
+                        double budgetDb) const;
   /// Same result as Trace() by looping over every building with a bounding-box test (the usual
   /// implementation in peer simulators): the reference for tests and benchmarks.
   LinkTrace TraceBruteForce(const Vec3& a, const Vec3& b) const;

@@ -3,12 +3,15 @@
 #include <cmath>
 
 #include <ns3/boolean.h>
+#include <ns3/config.h>
 #include <ns3/constant-position-mobility-model.h>
 #include <ns3/double.h>
+#include <ns3/enum.h>
 #include <ns3/internet-stack-helper.h>
 #include <ns3/ipv4-address-helper.h>
 #include <ns3/ipv4-static-routing-helper.h>
 #include <ns3/ipv4.h>
+#include <ns3/lte-amc.h>
 #include <ns3/lte-enb-net-device.h>
 #include <ns3/lte-enb-phy.h>
 #include <ns3/lte-enb-rrc.h>
@@ -60,6 +63,12 @@ void LteParameters::Validate() const {
   Require(IsTypeOf(scheduler, ns3::TypeId::LookupByName("ns3::FfMacScheduler")), "scheduler",
           "unknown ns-3 MAC scheduler '" + scheduler +
               "' (e.g. ns3::PfFfMacScheduler, ns3::RrFfMacScheduler)");
+  Require(IsTypeOf(spectrumChannel, ns3::TypeId::LookupByName("ns3::SpectrumChannel")),
+          "spectrum-channel",
+          "unknown ns-3 spectrum channel '" + spectrumChannel +
+              "' (ns3::MultiModelSpectrumChannel or ns3::SingleModelSpectrumChannel)");
+  Require(amcModel == "PiroEW2010" || amcModel == "MiErrorModel", "amc-model",
+          "must be PiroEW2010 or MiErrorModel, got '" + amcModel + "'");
   ChannelRegistry::Builtin().Find(channel);  // Error naming --channel and the presets
   channelOptions.Validate();
   Require(hysteresisDb >= 0 && hysteresisDb <= 15, "hysteresis", "must be in [0, 15] dB");
@@ -103,11 +112,16 @@ std::int64_t LteStack::Install(const ns3::NodeContainer& ues, std::int64_t strea
   m_installed = true;
   const LteParameters& p = m_parameters;
 
+  // The schedulers' and PHYs' LteAmc objects are created with the devices: set it before.
+  ns3::Config::SetDefault("ns3::LteAmc::AmcModel",
+                          ns3::EnumValue(p.amcModel == "PiroEW2010" ? ns3::LteAmc::PiroEW2010
+                                                                    : ns3::LteAmc::MiErrorModel));
   m_epc = ns3::CreateObject<ns3::PointToPointEpcHelper>();
   m_epc->SetAttribute("S1uLinkMtu", ns3::UintegerValue(p.mtu));
   m_lte = ns3::CreateObject<ns3::LteHelper>();
   m_lte->SetEpcHelper(m_epc);
   m_lte->SetSchedulerType(p.scheduler);
+  m_lte->SetSpectrumChannelType(p.spectrumChannel);
   m_lte->SetPathlossModelType(ChannelLossModel::GetTypeId());
   m_lte->SetEnbDeviceAttribute("DlEarfcn", ns3::UintegerValue(p.dlEarfcn));
   m_lte->SetEnbDeviceAttribute("UlEarfcn", ns3::UintegerValue(p.ulEarfcn));

@@ -47,7 +47,18 @@ struct LteParameters {
   std::uint32_t ulEarfcn = 18100;                   ///< 1930 MHz uplink
   std::uint32_t bandwidthRb = 100;                  ///< resource blocks, 20 MHz
   std::string scheduler = "ns3::PfFfMacScheduler";  ///< ns-3 FfMacScheduler TypeId name
-  std::string channel = kDefaultChannelPreset;      ///< channel preset name (--channel)
+  /// ns-3 SpectrumChannel TypeId of the two LTE channels (--spectrum-channel). Every LTE PHY
+  /// uses one spectrum model per carrier, so SingleModelSpectrumChannel gives the same
+  /// receptions as ns-3's default MultiModelSpectrumChannel without its per-model bookkeeping.
+  std::string spectrumChannel = "ns3::MultiModelSpectrumChannel";
+  /// ns-3 LteAmc::AmcModel of the eNB schedulers and UE PHYs (--amc-model): "MiErrorModel"
+  /// (ns-3's default) searches the MCS whose mutual-information BLER stays below 10 %, for every
+  /// UE in every TTI: about a quarter of the CPU time of a 100-UE cell; "PiroEW2010" maps each
+  /// resource block's SINR to a CQI in closed form (Piro et al. 2010, BER target 5e-5): 1.4x
+  /// faster, the same PDR and delay at light load, but other rates in a saturated cell
+  /// (docs/benchmarks.md, "A faster LTE set-up").
+  std::string amcModel = "MiErrorModel";
+  std::string channel = kDefaultChannelPreset;  ///< channel preset name (--channel)
   ChannelOptions channelOptions;   ///< its options; `buildings` is the stack's environment
   double hysteresisDb = 3.0;       ///< [dB] A3-RSRP handover hysteresis
   double timeToTriggerS = 0.256;   ///< [s] A3-RSRP time to trigger

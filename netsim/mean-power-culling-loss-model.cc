@@ -40,6 +40,7 @@ NS_OBJECT_ENSURE_REGISTERED(MeanPowerCullingLossModel);
 
 void MeanPowerCullingLossModel::SetChain(ns3::Ptr<ns3::PropagationLossModel> chain) {
   m_meanStages.clear();
+  m_obstacleStages.clear();
   m_fadingStages.clear();
   while (chain) {
     ns3::Ptr<ns3::PropagationLossModel> next = chain->GetNext();
@@ -48,6 +49,7 @@ void MeanPowerCullingLossModel::SetChain(ns3::Ptr<ns3::PropagationLossModel> cha
       m_fadingStages.push_back(chain);
     } else {
       m_meanStages.push_back(chain);
+      m_obstacleStages.push_back(ns3::DynamicCast<ObstacleShadowingLossModel>(chain));
     }
     chain = next;
   }
@@ -57,8 +59,10 @@ double MeanPowerCullingLossModel::DoCalcRxPower(double txPowerDbm, ns3::Ptr<ns3:
                                                 ns3::Ptr<ns3::MobilityModel> b) const {
   ++m_evaluated;
   double power = txPowerDbm;
-  for (const auto& stage : m_meanStages) {
-    power = stage->CalcRxPower(power, a, b);
+  for (std::size_t i = 0; i < m_meanStages.size(); ++i) {
+    const auto& obstacle = m_obstacleStages[i];
+    power = obstacle ? obstacle->RxPowerAbove(power, m_thresholdDbm, a, b)
+                     : m_meanStages[i]->CalcRxPower(power, a, b);
     if (power < m_thresholdDbm) {  // every stage only adds loss: no later stage can lift it
       ++m_culled;
       return m_culledPowerDbm;

@@ -6,7 +6,8 @@
 /// obstacle shadowing: the mean received power) one by one and stops as soon as the power is
 /// below `thresholdDbm`; only links that pass get the remaining stages and the fading. A culled
 /// link returns CulledPowerDbm, which the PHY drops like any frame below its sensitivity, so
-/// the far receivers cost neither the building trace nor a fading draw.
+/// the far receivers cost neither the building trace nor a fading draw. An obstacle shadowing
+/// stage traces only until its walls have taken the link below the threshold.
 ///
 /// The threshold is the PHY's drop level minus a margin that covers the fading: a link is culled
 /// only if even a fade of +margin dB above its mean would leave it below the level at which the
@@ -20,6 +21,8 @@
 #include <vector>
 
 #include <ns3/propagation-loss-model.h>
+
+#include "netsim/obstacle-shadowing-loss-model.h"
 
 namespace skyroad {
 
@@ -43,6 +46,9 @@ class MeanPowerCullingLossModel : public ns3::PropagationLossModel {
   std::int64_t DoAssignStreams(std::int64_t stream) override;
 
   std::vector<ns3::Ptr<ns3::PropagationLossModel>> m_meanStages;
+  /// The obstacle shadowing stages among them (else null): their trace stops once the link is
+  /// below the threshold (ObstacleShadowingLossModel::RxPowerAbove).
+  std::vector<ns3::Ptr<ObstacleShadowingLossModel>> m_obstacleStages;
   std::vector<ns3::Ptr<ns3::PropagationLossModel>> m_fadingStages;
   double m_thresholdDbm = -124.0;
   double m_culledPowerDbm = -1000.0;

@@ -77,11 +77,13 @@ std::size_t ObstacleShadowingLossModel::KeyHash::operator()(const Key& k) const 
   return static_cast<std::size_t>(h);
 }
 
-ObstacleShadowingLossModel::Obstruction ObstacleShadowingLossModel::Lookup(
-    const ns3::Vector& a, const ns3::Vector& b) const {
+ObstacleShadowingLossModel::Obstruction ObstacleShadowingLossModel::Lookup(const ns3::Vector& a,
+                                                                           const ns3::Vector& b,
+                                                                           double budgetDb) const {
   auto trace = [&]() {
-    const LinkTrace t = m_environment.Trace(Vec3(a.x, a.y, a.z), Vec3(b.x, b.y, b.z));
-    return Obstruction{t.walls, t.insideDistance};
+    const LinkTrace t = m_environment.TraceWithin(Vec3(a.x, a.y, a.z), Vec3(b.x, b.y, b.z), m_beta,
+                                                  m_gamma, budgetDb);
+    return Obstruction{t.walls, t.insideDistance, t.exceeded};
   };
   if (m_cacheResolution <= 0.0) return trace();
   Key key;
@@ -99,7 +101,7 @@ ObstacleShadowingLossModel::Obstruction ObstacleShadowingLossModel::Lookup(
   ++m_misses;
   if (m_cache.size() >= m_cacheCapacity) m_cache.clear();
   const Obstruction o = trace();
-  m_cache.emplace(key, o);
+  if (!o.exceeded) m_cache.emplace(key, o);
   return o;
 }
 
@@ -115,6 +117,15 @@ double ObstacleShadowingLossModel::ObstacleLoss(ns3::Ptr<ns3::MobilityModel> a,
   const double loss = ObstacleLossDb(o.walls, o.insideDistance, m_beta, m_gamma);
   m_obstructionTrace(a, b, o.walls, o.insideDistance, loss);
   return loss;
+}
+
+double ObstacleShadowingLossModel::RxPowerAbove(double powerDbm, double floorDbm,
+                                                ns3::Ptr<ns3::MobilityModel> a,
+                                                ns3::Ptr<ns3::MobilityModel> b) const {
+  const Obstruction o = Lookup(a->GetPosition(), b->GetPosition(), powerDbm - floorDbm);
+  const double loss = ObstacleLossDb(o.walls, o.insideDistance, m_beta, m_gamma);
+  if (!o.exceeded) m_obstructionTrace(a, b, o.walls, o.insideDistance, loss);
+  return powerDbm - loss;
 }
 
 double ObstacleShadowingLossModel::DoCalcRxPower(double txPowerDbm, ns3::Ptr<ns3::MobilityModel> a,

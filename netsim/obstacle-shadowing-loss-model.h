@@ -13,6 +13,7 @@
 /// call SetEnvironment() and SetNext(base) on each. Without an environment the model adds 0 dB.
 
 #include <cstdint>
+#include <limits>
 #include <unordered_map>
 
 #include <ns3/mobility-model.h>
@@ -37,6 +38,12 @@ class ObstacleShadowingLossModel : public ns3::PropagationLossModel {
   /// The obstacle term N beta + d_obs gamma [dB] between the antennas of `a` and `b`, through the
   /// cache when it is on. Also fires the Obstruction trace with `a` and `b`.
   double ObstacleLoss(ns3::Ptr<ns3::MobilityModel> a, ns3::Ptr<ns3::MobilityModel> b) const;
+  /// Received power [dBm] after this stage, `powerDbm` minus the obstacle term, when that stays
+  /// at or above `floorDbm`; otherwise some value below `floorDbm`, found with a trace that stops
+  /// as soon as the term exceeds powerDbm - floorDbm (Environment::TraceWithin; such partial
+  /// results are not cached and fire no Obstruction trace). For receptions culled by mean power.
+  double RxPowerAbove(double powerDbm, double floorDbm, ns3::Ptr<ns3::MobilityModel> a,
+                      ns3::Ptr<ns3::MobilityModel> b) const;
   /// The same term between two positions [m] (no trace: there are no mobility models).
   double ObstacleLossAt(const ns3::Vector& a, const ns3::Vector& b) const;
 
@@ -62,8 +69,12 @@ class ObstacleShadowingLossModel : public ns3::PropagationLossModel {
   struct Obstruction {
     int walls = 0;
     double insideDistance = 0.0;
+    bool exceeded = false;
   };
-  Obstruction Lookup(const ns3::Vector& a, const ns3::Vector& b) const;
+  /// The obstruction from the cache or a trace that may stop above `budgetDb` (`exceeded` set,
+  /// partial counts, nothing cached).
+  Obstruction Lookup(const ns3::Vector& a, const ns3::Vector& b,
+                     double budgetDb = std::numeric_limits<double>::infinity()) const;
 
   /// Both ends quantized to the cache resolution, ordered (links are reciprocal).
   struct Key {

@@ -98,7 +98,7 @@ class AerialBaseStation : public Scenario {
     WatchUavFleet(sim, fleet);  // speed, height and battery plausibility warnings
     LteStack lte(lteParameters, &env);
     if (enbKind == "static") {
-      for (const Vec3& site : StaticEnbSites(p, sim.Settings().sumoConfig)) lte.AddStaticEnb(site);
+      for (const Vec3& site : StaticEnbSites(p, sim.Config())) lte.AddStaticEnb(site);
     } else {
       const double width = net.xMax - net.xMin;
       for (std::int64_t k = 0; k < uavs; ++k) {

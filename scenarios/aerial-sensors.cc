@@ -57,8 +57,7 @@ class SensorRadio {
 class LteRadio : public SensorRadio {
  public:
   explicit LteRadio(RadioContext& c) : m_lte(c.lte, &c.buildings) {
-    for (const Vec3& site : StaticEnbSites(c.parameters, c.sim.Settings().sumoConfig))
-      m_lte.AddStaticEnb(site);
+    for (const Vec3& site : StaticEnbSites(c.parameters, c.sim.Config())) m_lte.AddStaticEnb(site);
     c.streams.AssignFrom([&](std::int64_t first) { return m_lte.Install(c.nodes, first); });
   }
   bool ReportsRsrp() const override { return true; }

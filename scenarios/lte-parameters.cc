@@ -21,6 +21,14 @@ void DeclareLteParameters(ParameterSet& p) {
   p.Declare({"ue-tx-power", "23", "dBm", "UE maximum transmit power"});
   p.Declare({"scheduler", "ns3::PfFfMacScheduler", "",
              "ns-3 LTE MAC scheduler (e.g. ns3::RrFfMacScheduler)"});
+  p.Declare({"spectrum-channel", "ns3::MultiModelSpectrumChannel", "",
+             "ns-3 spectrum channel of the LTE carriers (ns3::SingleModelSpectrumChannel: one "
+             "spectrum model, less bookkeeping)"});
+  p.Declare({"amc-model", "MiErrorModel", "",
+             "ns-3 LTE link adaptation (LteAmc::AmcModel): MiErrorModel (ns-3's default: MCS "
+             "search on the mutual-information error model) or PiroEW2010 (CQI from each resource "
+             "block's SINR in closed form: faster; same PDR and delay at light load, other "
+             "rates in a saturated cell)"});
   DeclareChannelParameters(p);
   p.Declare({"rsrp-period", "0.2", "s", "period of the RSRP/SINR samples read from the UE PHY"});
   p.Declare(
@@ -32,6 +40,8 @@ LteParameters ReadLteParameters(const ParameterSet& p) {
   lte.enbTxPowerDbm = p.Double("enb-tx-power");
   lte.ueTxPowerDbm = p.Double("ue-tx-power");
   lte.scheduler = p.String("scheduler");
+  lte.spectrumChannel = p.String("spectrum-channel");
+  lte.amcModel = p.String("amc-model");
   lte.channel = ChannelName(p);
   lte.channelOptions = ReadChannelOptions(p, nullptr);  // the stack adds its buildings
   lte.rsrpSamplePeriodS = p.Positive("rsrp-period");
@@ -51,7 +61,7 @@ std::int64_t PacketSize(const ParameterSet& p) {
   return size;
 }
 
-std::vector<Vec3> StaticEnbSites(const ParameterSet& p, const std::string& sumoConfig) {
+std::vector<Vec3> StaticEnbSites(const ParameterSet& p, const SumoConfig& sumoConfig) {
   const std::string text = p.String("enb-sites");
   if (text.empty()) return {NetworkCentre(sumoConfig, p.Positive("enb-height"))};
   std::vector<Vec3> sites;

@@ -9,6 +9,7 @@
 #include "core/vec3.h"
 #include "netsim/lte-stack.h"
 #include "scenarios/parameters.h"
+#include "sumo-bridge/sumo-config.h"
 
 namespace skyroad {
 
@@ -25,8 +26,9 @@ ParameterSet WithUesAsCars(const ParameterSet& parameters);
 std::int64_t PacketSize(const ParameterSet& parameters);
 
 /// Antenna positions [m] of the static eNBs: --enb-sites ("x,y,z;x,y,z"), or one at the road
-/// network's centre of `sumoConfig` at --enb-height when it is empty. Throws Error naming the
-/// option for a malformed list or a height <= 0.
-std::vector<Vec3> StaticEnbSites(const ParameterSet& parameters, const std::string& sumoConfig);
+/// network's centre of `sumoConfig` (the run's parsed config: no file is read again) at
+/// --enb-height when it is empty. Throws Error naming the option for a malformed list or a
+/// height <= 0.
+std::vector<Vec3> StaticEnbSites(const ParameterSet& parameters, const SumoConfig& sumoConfig);
 
 }  // namespace skyroad

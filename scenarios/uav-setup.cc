@@ -99,7 +99,7 @@ void CheckFollowers(std::int64_t followers, const CoSimulation& sim) {
   }
 }
 
-Vec3 UavHome(const ParameterSet& p, const std::string& sumoConfig) {
+Vec3 UavHome(const ParameterSet& p, const SumoConfig& sumoConfig) {
   if (p.String("uav-home").empty()) return NetworkCentre(sumoConfig, 0.0);
   const std::vector<double> home = p.DoubleList("uav-home");
   if (home.size() != 3)
@@ -150,7 +150,7 @@ std::unique_ptr<uav::UavFleet> MakeUavFleet(CoSimulation& sim, const ParameterSe
                                             const Environment& environment) {
   const std::vector<std::string> specs = UavRoleSpecs(p);
   CheckFollowers(p.IntegerAtLeast("followers", 0), sim);
-  const Vec3 base = UavHome(p, sim.Settings().sumoConfig);
+  const Vec3 base = UavHome(p, sim.Config());
   uav::FleetParameters fleet;
   const std::string locomotion = p.String("locomotion");
   if (locomotion == "quadcopter") {

@@ -35,7 +35,7 @@ std::vector<std::string> UavRoleSpecs(const ParameterSet& parameters);
 
 /// --uav-home [m], or the centre of the road network of `sumoConfig` at z = 0 when it is empty.
 /// Throws Error naming the option for a malformed value or one beyond +-1e9 m.
-Vec3 UavHome(const ParameterSet& parameters, const std::string& sumoConfig);
+Vec3 UavHome(const ParameterSet& parameters, const SumoConfig& sumoConfig);
 
 /// Watches every UAV of `fleet` each mobility step (largest speeds, lowest z, lowest battery) and
 /// checks them against the UAV's flight limits, the ground (z = 0) and zero when the run ends

@@ -62,7 +62,9 @@ std::size_t GeometricChannelConditionModel::KeyHash::operator()(const Key& k) co
 
 bool GeometricChannelConditionModel::Trace(const ns3::Vector& a, const ns3::Vector& b) const {
   const auto start = std::chrono::steady_clock::now();
-  const bool los = m_environment.Trace(Vec3(a.x, a.y, a.z), Vec3(b.x, b.y, b.z)).walls == 0;
+  // LOS: no wall between the antennas; the trace stops at the first one.
+  const bool los =
+      m_environment.TraceWithin(Vec3(a.x, a.y, a.z), Vec3(b.x, b.y, b.z), 1.0, 0.0, 0.5).walls == 0;
   m_wallNs +=
       std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - start)
           .count();

@@ -44,6 +44,37 @@ TEST(LinkTracer, ThroughOneBoxCrossesTwoWallsAndItsWidth) {
   EXPECT_THAT(env.Trace({-5, 10, 1.5}, {15, 10, 1.5}).buildings, ElementsAre(0u));
 }
 
+TEST(LinkTracer, TraceWithinStopsOnceTheObstacleTermExceedsItsBudget) {
+  // Three boxes 10 m wide, 10 m apart, on the x axis; a link at 5 m height through all of them:
+  // N = 6 walls, d_obs = 30 m, term 6 * 9 + 30 * 0.4 = 66 dB with the paper's beta and gamma.
+  const Environment env({MakeBoxBuilding("a", 0, -5, 10, 5, 0, 15),
+                         MakeBoxBuilding("b", 20, -5, 30, 5, 0, 15),
+                         MakeBoxBuilding("c", 40, -5, 50, 5, 0, 15)});
+  const Vec3 from(-5, 0, 5), to(55, 0, 5);
+  const LinkTrace full = env.Trace(from, to);
+  ASSERT_EQ(full.walls, 6);
+  ASSERT_NEAR(full.insideDistance, 30.0, 1e-9);
+  EXPECT_FALSE(full.exceeded);
+  // A budget above 66 dB: the full result.
+  const LinkTrace within = env.TraceWithin(from, to, 9.0, 0.4, 66.5);
+  EXPECT_FALSE(within.exceeded);
+  EXPECT_EQ(within.walls, 6);
+  EXPECT_NEAR(within.insideDistance, 30.0, 1e-9);
+  EXPECT_EQ(within.buildings, full.buildings);
+  // 30 dB: one building gives 22 dB, two 44 dB > 30: it stops after the second.
+  const LinkTrace cut = env.TraceWithin(from, to, 9.0, 0.4, 30.0);
+  EXPECT_TRUE(cut.exceeded);
+  EXPECT_EQ(cut.walls, 4);
+  EXPECT_NEAR(cut.insideDistance, 20.0, 1e-9);
+  EXPECT_EQ(cut.buildings.size(), 2u);
+  // The LOS question (beta 1, gamma 0, budget 0.5) ends at the first wall.
+  const LinkTrace los = env.TraceWithin(from, to, 1.0, 0.0, 0.5);
+  EXPECT_TRUE(los.exceeded);
+  EXPECT_EQ(los.walls, 2);
+  // A clear link is never exceeded, whatever the budget.
+  EXPECT_FALSE(env.TraceWithin(Vec3(-5, 20, 5), Vec3(55, 20, 5), 9.0, 0.4, 0.0).exceeded);
+}
+
 TEST(LinkTracer, OverTheRoofCrossesNothing) {
   const auto env = OneBox();
   ExpectTrace(env, {-5, 10, 20}, {15, 10, 16}, 0, 0.0);

@@ -179,6 +179,26 @@ TEST(LteStack, BadParametersNameTheOption) {
                  "--channel: unknown channel 'winner' (expected 3gpp, paper, free-space, "
                  "log-distance, winner-b1)");
   }
+  p = LteParameters{};
+  p.amcModel = "Vienna";
+  try {
+    p.Validate();
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "--amc-model: must be PiroEW2010 or MiErrorModel, got 'Vienna'");
+  }
+  p = LteParameters{};
+  p.spectrumChannel = "ns3::YansWifiChannel";  // a channel, but not a SpectrumChannel
+  try {
+    p.Validate();
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("--spectrum-channel"), std::string::npos) << e.what();
+  }
+  p = LteParameters{};
+  p.spectrumChannel = "ns3::SingleModelSpectrumChannel";
+  p.amcModel = "PiroEW2010";
+  EXPECT_NO_THROW(p.Validate());
 }
 
 }  // namespace
