@@ -31,11 +31,12 @@ PacketKpiLog::PacketKpiLog(const std::string& packetsCsv, const std::string& rsr
     : m_parameters(parameters), m_name(std::move(name)), m_position(std::move(position)) {
   if (!(m_parameters.finalizeAfter > 0)) throw Error("packet log: finalizeAfter must be > 0 s");
   if (!packetsCsv.empty()) {
-    m_packets = std::make_unique<CsvWriter>(
-        packetsCsv,
-        std::vector<std::string>{"packet", "send_time_s", "sender", "receiver", "bytes", "received",
-                                 "receive_time_s", "delay_s", "sender_x", "sender_y", "sender_z",
-                                 "receiver_x", "receiver_y", "receiver_z", "distance_m"});
+    std::vector<std::string> columns{"packet",     "send_time_s", "sender",         "receiver",
+                                     "bytes",      "received",    "receive_time_s", "delay_s",
+                                     "sender_x",   "sender_y",    "sender_z",       "receiver_x",
+                                     "receiver_y", "receiver_z",  "distance_m"};
+    if (m_parameters.lossCauses) columns.emplace_back("loss_cause");
+    m_packets = std::make_unique<CsvWriter>(packetsCsv, columns);
   }
   if (!rsrpCsv.empty()) {
     m_rsrp = std::make_unique<CsvWriter>(
@@ -57,7 +58,8 @@ std::uint32_t PacketKpiLog::OnSend(std::uint32_t senderNode, std::uint32_t recei
            Vec3::Zero(),
            Vec3::Zero(),
            false,
-           kNaN};
+           kNaN,
+           {}};
   p.positions = m_position(senderNode, receiverNode, p.senderPosition) &&
                 m_position(receiverNode, senderNode, p.receiverPosition);
   UeStats& ue = m_ues[p.receiver];
@@ -103,6 +105,15 @@ void PacketKpiLog::OnReceive(std::uint32_t id, std::uint32_t receiverNode, doubl
   m_delaySum += time - p.sendTime;
 }
 
+void PacketKpiLog::OnLossCause(std::uint32_t id, std::uint32_t receiverNode,
+                               const std::string& cause) {
+  auto it = m_pending.find(id);
+  if (it == m_pending.end()) return;
+  Packet& p = it->second;
+  if (p.receiverNode != receiverNode || !std::isnan(p.receiveTime)) return;
+  p.lossCause = cause;
+}
+
 void PacketKpiLog::OnRsrpSinr(std::uint32_t node, std::uint16_t cell, double time, double rsrpDbm,
                               double sinrDb) {
   const std::string name = m_name(node);
@@ -137,6 +148,13 @@ void PacketKpiLog::Write(std::uint32_t id, const Packet& p) {
     c.Field((p.senderPosition - p.receiverPosition).norm(), 2);
   } else {
     for (int i = 0; i < 7; ++i) c.Empty();
+  }
+  if (m_parameters.lossCauses) {
+    if (received || p.lossCause.empty()) {
+      c.Empty();
+    } else {
+      c.Field(p.lossCause);
+    }
   }
   c.EndRow();
 }

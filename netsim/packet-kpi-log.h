@@ -25,6 +25,9 @@ namespace skyroad {
 
 struct PacketKpiParameters {
   double finalizeAfter = 2.0;  ///< [s] a packet not received this long after sending is lost
+  /// packets.csv gets a last column loss_cause: why a lost packet was lost, as the radio reported
+  /// it through OnLossCause (empty when received or when the radio did not say).
+  bool lossCauses = false;
 };
 
 class PacketKpiLog {
@@ -45,6 +48,9 @@ class PacketKpiLog {
   /// Packet `id` reached `receiverNode` at `time` [s]. Duplicates, unknown ids and packets already
   /// declared lost are counted, not recorded.
   void OnReceive(std::uint32_t id, std::uint32_t receiverNode, double time);
+  /// The radio lost packet `id` at `receiverNode` for `cause` (a short snake_case word). A later
+  /// report replaces an earlier one; ignored for unknown ids, other receivers and received packets.
+  void OnLossCause(std::uint32_t id, std::uint32_t receiverNode, const std::string& cause);
   /// An RSRP [dBm] / SINR [dB] sample of UE node `node` from serving cell `cell`.
   void OnRsrpSinr(std::uint32_t node, std::uint16_t cell, double time, double rsrpDbm,
                   double sinrDb);
@@ -87,6 +93,7 @@ class PacketKpiLog {
     Vec3 senderPosition, receiverPosition;
     bool positions;
     double receiveTime;  // NaN until received
+    std::string lossCause;
   };
   void Write(std::uint32_t id, const Packet& packet);
 

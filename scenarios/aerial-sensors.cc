@@ -11,6 +11,7 @@
 #include <ns3/node-list.h>
 
 #include "core/error.h"
+#include "netsim/cv2x/cv2x-sidelink-monitor.h"
 #include "netsim/cv2x/cv2x-stack.h"
 #include "netsim/lte-phy-monitor.h"
 #include "netsim/lte-stack.h"
@@ -48,6 +49,8 @@ class SensorRadio {
   virtual ~SensorRadio() = default;
   /// True if it reports RSRP/SINR (rsrp.csv).
   virtual bool ReportsRsrp() const { return false; }
+  /// True if it tells the log why each lost packet was lost (packets.csv's loss_cause).
+  virtual bool ReportsLossCauses() const { return false; }
   /// Connects its monitors to the KPI log once the log exists.
   virtual void Monitor(PacketKpiLog& /*log*/, const WifiRadioEnergyFeed::MeterOf& /*uavMeter*/) {}
   /// Its run.json summary fields.
@@ -98,7 +101,7 @@ class WaveRadio : public SensorRadio {
 
 class Cv2xRadio : public SensorRadio {
  public:
-  explicit Cv2xRadio(RadioContext& c) {
+  explicit Cv2xRadio(RadioContext& c) : m_power(c.radioPower) {
     // The preset's vehicular path loss and shadowing; the sidelink's BLER curves hold the fading.
     WaveParameters channel;
     channel.channel = c.lte.channel;
@@ -113,11 +116,27 @@ class Cv2xRadio : public SensorRadio {
       return m_stack->Install(c.nodes, MakeV2vLossModel(channel), first);
     });
   }
-  void Summarize(nlohmann::json&) const override {}
+  bool ReportsLossCauses() const override { return true; }
+  void Monitor(PacketKpiLog& log, const WifiRadioEnergyFeed::MeterOf& uavMeter) override {
+    m_monitor = std::make_unique<Cv2xSidelinkMonitor>(m_stack->Channel(), m_stack->Devices(), &log,
+                                                      uavMeter, m_power);
+  }
+  void Summarize(nlohmann::json& summary) const override {
+    summary["uav_radio_transmissions"] = m_monitor->UavTransmissions();
+    summary["uav_radio_receptions"] = m_monitor->UavReceptions();
+  }
 
  private:
+  uav::RadioPowerParams m_power;
   std::unique_ptr<Cv2xStack> m_stack;
+  std::unique_ptr<Cv2xSidelinkMonitor> m_monitor;
 };
+
+PacketKpiParameters KpiParametersFor(const SensorRadio& radio) {
+  PacketKpiParameters kpi;
+  kpi.lossCauses = radio.ReportsLossCauses();
+  return kpi;
+}
 
 using RadioInstaller = std::function<std::unique_ptr<SensorRadio>(RadioContext&)>;
 
@@ -237,7 +256,7 @@ class AerialSensors : public Scenario {
     };
     PacketKpiLog log(p.Flag("packet-log") ? sim.Out().PathOf("packets.csv") : "",
                      radio->ReportsRsrp() ? sim.Out().PathOf("rsrp.csv") : "",
-                     PacketKpiParameters{}, name, position);
+                     KpiParametersFor(*radio), name, position);
     radio->Monitor(log, uavMeter);
 
     // Flow i: from sensor node i to the node of its UAV's car, on while both carry vehicles.

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <ctime>
 
+#include <ns3/boolean.h>
 #include <ns3/double.h>
 #include <ns3/integer.h>
 #include <ns3/rng-seed-manager.h>
@@ -71,6 +72,9 @@ class Cv2xHighway : public Scenario {
     p.Declare(
         {"t2", "0", "ms", "selection window end; 0 = the reservation period, at most 100 ms"});
     p.Declare({"shadowing", "3", "dB", "log-normal shadowing standard deviation"});
+    p.Declare(
+        {"srssi-ranking", "true", "",
+         "rank the candidates by S-RSSI (TS 36.213 step 8); false = random 20 % (experiment)"});
     p.Declare({"bin-width", "25", "m", "distance bin of pdr.csv"});
     p.Declare({"max-distance", "600", "m", "last bin centre of pdr.csv"});
   }
@@ -179,6 +183,7 @@ class Cv2xHighway : public Scenario {
     channel->SetAttribute("SensingThreshold", ns3::DoubleValue(p.Double("sensing-threshold")));
     channel->SetAttribute("T1", ns3::IntegerValue(t1));
     channel->SetAttribute("T2", ns3::IntegerValue(t2));
+    channel->SetAttribute("SrssiRanking", ns3::BooleanValue(p.Flag("srssi-ranking")));
     channel->SetAttribute("WrapLength", ns3::DoubleValue(length));
     channel->SetAttribute("CullDistance", ns3::DoubleValue(length / 2));
     std::int64_t stream = 0;

@@ -4,6 +4,7 @@ add_library(skyroad-cv2x STATIC
   bler-curve.cc
   cv2x-channel.cc
   cv2x-net-device.cc
+  cv2x-sidelink-monitor.cc
   cv2x-stack.cc
   ring-road-mobility-model.cc
   sidelink-pdr-table.cc
@@ -11,6 +12,6 @@ add_library(skyroad-cv2x STATIC
   transport-block.cc
 )
 target_include_directories(skyroad-cv2x PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(skyroad-cv2x PUBLIC skyroad-core
+target_link_libraries(skyroad-cv2x PUBLIC skyroad-core skyroad-lte skyroad-netsim skyroad-uav
   NS3::lte NS3::network NS3::internet NS3::mobility NS3::propagation NS3::core)
 target_compile_options(skyroad-cv2x PRIVATE ${SKYROAD_WARNINGS})

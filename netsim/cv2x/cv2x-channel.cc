@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include <ns3/boolean.h>
 #include <ns3/double.h>
 #include <ns3/integer.h>
 #include <ns3/simulator.h>
@@ -113,6 +114,11 @@ ns3::TypeId Cv2xChannel::GetTypeId() {
                         "of the set the choice is made from",
                         DoubleValue(0.2), MakeDoubleAccessor(&Cv2xChannel::m_minCandidateShare),
                         MakeDoubleChecker<double>(0.01, 1.0))
+          .AddAttribute("SrssiRanking",
+                        "Rank the surviving candidates by S-RSSI (step 8) before the random "
+                        "choice; false = S_B is a random 20 % of the survivors",
+                        BooleanValue(true), MakeBooleanAccessor(&Cv2xChannel::m_rankBySrssi),
+                        MakeBooleanChecker())
           .AddAttribute("CbrThreshold",
                         "S-RSSI of a subchannel above which it counts as busy [dBm]",
                         DoubleValue(-94.0), MakeDoubleAccessor(&Cv2xChannel::m_cbrThresholdDbm),
@@ -156,6 +162,7 @@ void Cv2xChannel::Configure() {
   m_sps.rsrpThresholdDbm = m_rsrpThresholdDbm;
   m_sps.raiseStepDb = m_rsrpRaiseDb;
   m_sps.minCandidateShare = m_minCandidateShare;
+  m_sps.rankBySrssi = m_rankBySrssi;
   m_sps.allowedPeriods = {m_periodMs};
   m_sps.Validate();
   if (m_sps.subchannels * m_subchannelSize > m_resourceBlocks) {
@@ -433,6 +440,8 @@ void Cv2xChannel::ProcessSubframe(std::int64_t s, std::vector<PlannedTx>& txs) {
       rec.packetId = txs[i].packet.id;
       rec.txUe = txs[i].ue;
       rec.rxUe = static_cast<std::uint32_t>(r);
+      rec.subframe = s;
+      rec.packet = txs[i].packet.packet;
       rec.distance = m_distance[i * nUe + r];
       rec.rxPowerDbm = p;
       rec.generatedAt = records[i].generatedAt;

@@ -116,6 +116,7 @@ class Cv2xChannel : public ns3::Object {
   double m_rsrpThresholdDbm;
   double m_rsrpRaiseDb;
   double m_minCandidateShare;
+  bool m_rankBySrssi;
   SpsParameters m_sps;  // the selection's parameters, from the attributes above
 
   // State.

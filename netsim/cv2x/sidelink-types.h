@@ -5,6 +5,8 @@
 
 #include <cstdint>
 
+#include <ns3/packet.h>
+
 namespace skyroad {
 
 /// Fate of one packet at one receiver, in the order the causes are tested: a receiver that
@@ -44,11 +46,13 @@ struct SidelinkReception {
   std::uint64_t packetId = 0;
   std::uint32_t txUe = 0;
   std::uint32_t rxUe = 0;
-  double distance = 0.0;     ///< [m] horizontal (along the road on a wrapped road)
-  double rxPowerDbm = 0.0;   ///< [dBm] total received power of the transmission
-  double sinrDb = 0.0;       ///< [dB] mean SINR over the data RBs (0 when not computed)
-  double generatedAt = 0.0;  ///< [s]
-  double delay = 0.0;        ///< [s] generation to the end of the subframe
+  std::int64_t subframe = 0;           ///< subframe of the transmission
+  ns3::Ptr<const ns3::Packet> packet;  ///< the packet carried (null when only sizes are sent)
+  double distance = 0.0;               ///< [m] horizontal (along the road on a wrapped road)
+  double rxPowerDbm = 0.0;             ///< [dBm] total received power of the transmission
+  double sinrDb = 0.0;                 ///< [dB] mean SINR over the data RBs (0 when not computed)
+  double generatedAt = 0.0;            ///< [s]
+  double delay = 0.0;                  ///< [s] generation to the end of the subframe
   SidelinkOutcome outcome = SidelinkOutcome::kReceived;
 };
 

@@ -146,8 +146,10 @@ SpsSelection SelectSpsResource(const SpsRequest& r, const SpsParameters& p,
     const auto j = std::min(i - 1, static_cast<std::size_t>(uniform() * static_cast<double>(i)));
     std::swap(ranked[i - 1], ranked[j]);
   }
-  std::stable_sort(ranked.begin(), ranked.end(),
-                   [](const Ranked& a, const Ranked& b) { return a.rssi < b.rssi; });
+  if (p.rankBySrssi) {
+    std::stable_sort(ranked.begin(), ranked.end(),
+                     [](const Ranked& a, const Ranked& b) { return a.rssi < b.rssi; });
+  }
   const std::size_t bestCount =
       std::min(ranked.size(), static_cast<std::size_t>(std::max(needed, 1)));
   out.best.reserve(bestCount);

@@ -31,6 +31,10 @@ struct SpsParameters {
   double raiseStepDb = 3.0;          ///< [dB] threshold raise of step 7
   double minCandidateShare = 0.2;    ///< share of candidates that must remain (steps 7 and 8)
   std::vector<int> allowedPeriods = {100};  ///< [ms] reservation periods for step 5
+  /// Step 8 as the standard has it; false = no ranking: S_B is a random MinCandidateShare of all
+  /// candidates drawn from the survivors (the independent candidate sets the analytical model of
+  /// Gonzalez-Martin et al. assumes; an experiment, see docs/validation.md).
+  bool rankBySrssi = true;
   /// Throws Error naming the field and value when a field is out of range.
   void Validate() const;
 };

@@ -112,6 +112,30 @@ TEST(SpsSelection, RankingKeepsTheLowest20PercentByAveragedRssi) {
   for (const auto& c : s.best) EXPECT_EQ(c.firstSubchannel, 1);
 }
 
+TEST(SpsSelection, WithoutRankingSbIsARandomShareOfTheSurvivors) {
+  // The history of RankingKeepsTheLowest20PercentByAveragedRssi (subchannel 1 quieter), ranking
+  // off: S_B is 8 of the 40 survivors in shuffled order, so over 2000 selections the chosen
+  // candidate is on subchannel 1 half the time (binomial standard error 0.011), not always.
+  SpsParameters p = SmallWindow();
+  p.rankBySrssi = false;
+  SpsRequest r;
+  r.now = 1000;
+  r.rssi = [](std::int64_t, int subchannel) { return subchannel == 1 ? 1.0 : 2.0; };
+  std::mt19937_64 engine(7);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  const std::function<double()> uniform = [&] { return u01(engine); };
+  int quiet = 0;
+  const int n = 2000;
+  for (int i = 0; i < n; ++i) {
+    const SpsSelection s = SelectSpsResource(r, p, uniform);
+    ASSERT_EQ(s.best.size(), 8u);
+    quiet += s.chosen.firstSubchannel == 1;
+  }
+  EXPECT_NEAR(static_cast<double>(quiet) / n, 0.5, 0.05);
+  p.rankBySrssi = true;
+  EXPECT_EQ(SelectSpsResource(r, p, uniform).chosen.firstSubchannel, 1);
+}
+
 TEST(SpsSelection, EqualRssiRanksInRandomOrder) {
   // Nothing sensed, every S-RSSI equal: each of the 40 candidates is equally likely, so the chosen
   // subframe offset (1..20) averages 10.5 (standard deviation 5.77; over 4000 draws the mean's
