@@ -3,7 +3,9 @@ std, 95 % Student-t interval). A KPI is every numeric value of run.json's "summa
 path, e.g. summary.pdr, nested tables joined with dots), the run's wall_time_s and its split
 time_split.{total,sumo,uav_layer,shadowing,network}: wall seconds per simulated second of the
 run, of SUMO (sumo_wall_s), the UAV layer (summary.uav_wall_s), the obstacle shadowing
-(summary.shadowing_wall_s) and the rest (the network simulation and the coupling)."""
+(summary.shadowing_wall_s) and the rest (the network simulation and the coupling); and
+cpu_split.* with the same parts in CPU seconds per simulated second (campaign-run.json's
+cpu_time_s, see cpu_split)."""
 import csv
 import math
 import os
@@ -11,7 +13,8 @@ import os
 from campaign import store
 
 
-def kpis(record):
+def kpis(record, meta=None):
+    """The KPIs of one run from its run.json (`record`) and its campaign-run.json (`meta`)."""
     values = {}
 
     def walk(prefix, node):
@@ -26,6 +29,7 @@ def kpis(record):
     if isinstance(record.get("wall_time_s"), (int, float)):
         values["wall_time_s"] = record["wall_time_s"]
         values.update(time_split(record))
+        values.update(cpu_split(record, meta or {}))
     return values
 
 
@@ -45,6 +49,20 @@ def time_split(record):
     parts = {"total": wall, "sumo": sumo, "uav_layer": uav, "shadowing": shadowing,
              "network": max(wall - sumo - uav - shadowing, 0.0)}
     return {f"time_split.{k}": v / sim_time for k, v in parts.items()}
+
+
+def cpu_split(record, meta):
+    """The cpu_split.* KPIs: CPU seconds per simulated second of the skyroad process
+    (campaign-run.json's cpu_time_s, user + system), split into the time_split parts in their
+    shares of the wall time. On a shared machine the wall time counts the time the process waited
+    for a core and the CPU time does not; the parts' timers are wall clocks, so the split assumes
+    the process got the same share of a core throughout its run. Empty without cpu_time_s."""
+    split = time_split(record)
+    cpu = meta.get("cpu_time_s")
+    if not split or not isinstance(cpu, (int, float)) or not split["time_split.total"] > 0:
+        return {}
+    share = (cpu / float(record["parameters"]["sim-time"])) / split["time_split.total"]
+    return {k.replace("time_split.", "cpu_split."): v * share for k, v in split.items()}
 
 
 def interval(values):
@@ -75,7 +93,9 @@ def collect(campaign, out):
         state, error = store.status(out, run.id)
         values = {}
         if state == store.DONE:
-            values = kpis(store.read_json(os.path.join(store.run_dir(out, run.id), "run.json")))
+            folder = store.run_dir(out, run.id)
+            values = kpis(store.read_json(os.path.join(folder, "run.json")),
+                          store.read_json(os.path.join(folder, "campaign-run.json")))
             names.update(values)
         rows.append((run, state, error, values))
     names = sorted(names)

@@ -1,5 +1,6 @@
 """`campaign plot`: the [plot] section's figure from summary.csv, one panel per y, one curve per
-series value, error bars as the 95 % Student-t intervals; PNG and PDF."""
+series value, error bars as the 95 % Student-t intervals; or, with stacked = true, one panel of
+stacked bars (the y KPIs as parts of a whole, the interval of `total` on top); PNG and PDF."""
 import math
 import os
 
@@ -56,6 +57,42 @@ def numeric_or_text(values):
         return list(values), False
 
 
+def stacked(ax, campaign, summary, spec, units):
+    """One bar per x value (evenly spaced, in the grid's order), the y KPIs' means stacked from
+    the bottom in their order; the error bar on top is the 95 % interval of `total` (a KPI that
+    is the sum of the parts, run by run), or none without it."""
+    x, ys = spec["x"], spec["y"]
+    labels = spec.get("ylabels") or [kpi_label(kpi_column(summary, y)) for y in ys]
+    order = list(campaign.grid[x])
+    bottoms = [0.0] * len(order)
+    positions = list(range(len(order)))
+
+    def at(kpi, value):
+        rows = summary[(summary["kpi"] == kpi) & (summary[x] == value)]
+        return rows.iloc[0] if len(rows) else None
+
+    for y, label in zip(ys, labels):
+        kpi = kpi_column(summary, y)
+        heights = [0.0 if at(kpi, v) is None else float(at(kpi, v)["mean"]) for v in order]
+        ax.bar(positions, heights, bottom=bottoms, width=0.6, label=label)
+        bottoms = [b + h for b, h in zip(bottoms, heights)]
+    if spec.get("total"):
+        kpi = kpi_column(summary, spec["total"])
+        tops, halves = [], []
+        for v, b in zip(order, bottoms):
+            row = at(kpi, v)
+            tops.append(b if row is None else float(row["mean"]))
+            halves.append(0.0 if row is None or math.isnan(row["ci95_high"]) else
+                          float(row["ci95_high"] - row["mean"]))
+        ax.errorbar(positions, tops, yerr=halves, fmt="none", ecolor="black",
+                    label="total: 95 % interval")
+    ax.set_xticks(positions, order)
+    ax.set_xlabel(spec.get("xlabel") or parameter_label(x, units.get(x, "")))
+    ax.set_ylabel(spec.get("ylabel") or "[-]")
+    handles, names = ax.get_legend_handles_labels()
+    ax.legend(handles[::-1], names[::-1])  # top part first, as stacked
+
+
 def plot(campaign, out, units):
     """Writes OUT/<name>.png and .pdf; returns their paths."""
     spec = campaign.plot
@@ -69,6 +106,10 @@ def plot(campaign, out, units):
     ys = spec["y"]
     labels = spec.get("ylabels") or [None] * len(ys)
     skyroad_style.use()
+    if spec.get("stacked"):
+        fig, ax = plt.subplots(figsize=(4.8, 3.6))
+        stacked(ax, campaign, summary, spec, units)
+        return finish(fig, campaign, out, spec)
     fig, axes = plt.subplots(1, len(ys), figsize=(4.8 * len(ys), 3.6), squeeze=False)
     for ax, y, label in zip(axes[0], ys, labels):
         kpi = kpi_column(summary, y)
@@ -96,6 +137,10 @@ def plot(campaign, out, units):
         ax.grid(True, alpha=0.3)
         if series:
             ax.legend()
+    return finish(fig, campaign, out, spec)
+
+
+def finish(fig, campaign, out, spec):
     fig.suptitle(f"{campaign.scenario}: mean and 95 % interval over {len(campaign.seeds)} seeds",
                  fontsize=10)
     fig.tight_layout()

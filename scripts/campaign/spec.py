@@ -13,7 +13,7 @@ import tomllib
 from campaign.errors import CampaignError
 
 TOP_LEVEL = ("scenario", "seeds", "out", "description", "parameters", "grid", "plot")
-PLOT_KEYS = ("x", "y", "series", "name", "xlabel", "ylabels")
+PLOT_KEYS = ("x", "y", "series", "name", "xlabel", "ylabels", "stacked", "total", "ylabel")
 # Set by the runner for every run, never by the campaign file.
 RESERVED = ("seed", "out", "quiet")
 MAX_SEED = 2147483647
@@ -182,6 +182,15 @@ def load(path, out=None):
         labels = plot.get("ylabels")
         if labels is not None and (not isinstance(labels, list) or len(labels) != len(y)):
             fail("plot.ylabels", "must be a list with one label per y")
+        if not isinstance(plot.get("stacked", False), bool):
+            fail("plot.stacked", "must be true or false")
+        for key in ("total", "ylabel"):
+            if key in plot and not plot.get("stacked"):
+                fail(f"plot.{key}", "only with stacked = true")
+            if key in plot and not (isinstance(plot[key], str) and plot[key]):
+                fail(f"plot.{key}", "must be a non-empty string")
+        if plot.get("stacked") and "series" in plot:
+            fail("plot.series", "a stacked plot has no series (its parts are the y KPIs)")
     return Campaign(path, scenario, seeds, out, parameters, axes, plot)
 
 

@@ -1,7 +1,8 @@
 """The results folder of a campaign and the life of one run in it.
 
   OUT/runs/<id>/             a finished run (done or failed): skyroad's run.json and files,
-                             stdout.log, stderr.log, campaign-run.json (command, exit status, host)
+                             stdout.log, stderr.log, campaign-run.json (command, exit status, host,
+                             wall and CPU time)
   OUT/runs/.<id>.tmp-HOST-PID/  a run in progress; renamed to OUT/runs/<id>/ when its process ends
 
 A run is done only when its run.json says "complete": true; a folder without it is a failed run,
@@ -63,6 +64,16 @@ def in_progress(out):
         return []
 
 
+def run_measured(command, stdout, stderr):
+    """Runs the command to its end; (exit status as subprocess gives it, CPU seconds of the
+    process: user + system, from its own resource usage, so other processes on the machine do
+    not count)."""
+    process = subprocess.Popen(command, stdout=stdout, stderr=stderr, stdin=subprocess.DEVNULL)
+    _, wait_status, usage = os.wait4(process.pid, 0)
+    process.returncode = os.waitstatus_to_exitcode(wait_status)
+    return process.returncode, usage.ru_utime + usage.ru_stime
+
+
 def execute(out, scenario, run_id, options, seed, binary):
     """Runs one skyroad process into a temporary folder, then renames it to OUT/runs/<id>/
     (replacing a failed attempt). Returns (done, error text)."""
@@ -76,10 +87,10 @@ def execute(out, scenario, run_id, options, seed, binary):
     started = time.time()
     with open(os.path.join(tmp, "stdout.log"), "w") as o, \
             open(os.path.join(tmp, "stderr.log"), "w") as e:
-        code = subprocess.run(command, stdout=o, stderr=e, stdin=subprocess.DEVNULL).returncode
+        code, cpu = run_measured(command, o, e)
     meta = {"id": run_id, "scenario": scenario, "seed": seed, "options": list(options),
             "command": command, "exit_status": code, "host": socket.gethostname(),
-            "started": started, "wall_time_s": time.time() - started}
+            "started": started, "wall_time_s": time.time() - started, "cpu_time_s": cpu}
     with open(os.path.join(tmp, "campaign-run.json"), "w") as f:
         json.dump(meta, f, indent=1)
     if os.path.isdir(final):

@@ -1,19 +1,16 @@
 """The case-study campaigns (campaigns/*.toml) with the real program: each parses, expands to its
 grid times its seeds, and every fixed and grid value is accepted by its scenario (`skyroad
-campaign status`, which asks `skyroad check` about every grid point); the time split of the
-scalability study from a run.json."""
+campaign status`, which asks `skyroad check` about every grid point); the time and CPU splits
+of the scalability study from a run.json, the runner's CPU time, the stacked plot."""
 import glob
 import math
 import os
+import sys
 import unittest
 
 import helpers
-from campaign import collect, spec
+from campaign import collect, spec, store
 
-# Campaigns whose probe run is known to fail: aerial-sensors --tech=cv2x ends with SIGSEGV in
-# `skyroad check`'s 0.1 s run (a defect of the C-V2X stack, not of the campaign files); they are
-# still parsed and expanded here.
-KNOWN_PROBE_FAILURES = {"aerial-sensors.toml", "aerial-sensors-quick.toml"}
 CAMPAIGNS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "campaigns")
 
 
@@ -28,8 +25,6 @@ class CaseStudyCampaigns(unittest.TestCase):
                 campaign = spec.load(path, out)
                 points = math.prod(len(v) for v in campaign.grid.values())
                 self.assertEqual(len(campaign.runs()), points * len(campaign.seeds))
-                if os.path.basename(path) in KNOWN_PROBE_FAILURES:
-                    continue
                 r = helpers.skyroad(["campaign", "status", path, "--out", out])
                 self.assertEqual(r.returncode, 0, r.stderr)
                 self.assertIn(f"{len(campaign.runs())} runs: 0 done, 0 failed, "
@@ -62,6 +57,103 @@ class TimeSplit(unittest.TestCase):
     def test_no_split_without_the_sumo_timer(self):
         kpis = collect.kpis({"parameters": {"sim-time": "20"}, "wall_time_s": 10.0})
         self.assertEqual([k for k in kpis if k.startswith("time_split")], [])
+
+
+class CpuSplit(unittest.TestCase):
+    RECORD = {"parameters": {"sim-time": "20"}, "wall_time_s": 10.0, "sumo_wall_s": 1.0,
+              "summary": {"uav_wall_s": 0.5, "shadowing_wall_s": 2.5}}
+
+    def test_parts_in_their_wall_shares_of_the_cpu_time(self):
+        kpis = collect.kpis(self.RECORD, {"cpu_time_s": 4.0})
+        # 4 CPU s over 20 s simulated = 0.2; the wall split (total 0.5) scaled by 0.2 / 0.5 = 0.4:
+        # network 0.3 * 0.4 = 0.12, sumo 0.05 * 0.4 = 0.02, uav 0.01, shadowing 0.05.
+        self.assertAlmostEqual(kpis["cpu_split.total"], 0.2)
+        self.assertAlmostEqual(kpis["cpu_split.network"], 0.12)
+        self.assertAlmostEqual(kpis["cpu_split.sumo"], 0.02)
+        self.assertAlmostEqual(kpis["cpu_split.uav_layer"], 0.01)
+        self.assertAlmostEqual(kpis["cpu_split.shadowing"], 0.05)
+        parts = sum(kpis[f"cpu_split.{p}"] for p in ("network", "sumo", "uav_layer", "shadowing"))
+        self.assertAlmostEqual(parts, kpis["cpu_split.total"])
+
+    def test_no_cpu_split_without_the_cpu_time(self):
+        for meta in (None, {}, {"cpu_time_s": "4"}):
+            kpis = collect.kpis(self.RECORD, meta)
+            self.assertIn("time_split.total", kpis)
+            self.assertEqual([k for k in kpis if k.startswith("cpu_split")], [], meta)
+
+    def test_the_runner_measures_the_process_cpu_time_not_its_waiting(self):
+        # 0.3 s of CPU, then 0.6 s asleep: the CPU time counts the first only.
+        burn = ("import time\nt = time.process_time()\n"
+                "while time.process_time() - t < 0.3: pass\ntime.sleep(0.6)\nraise SystemExit(3)")
+        with open(os.devnull, "w") as null:
+            code, cpu = store.run_measured([sys.executable, "-c", burn], null, null)
+        self.assertEqual(code, 3)
+        self.assertGreaterEqual(cpu, 0.3)
+        self.assertLess(cpu, 0.3 + 0.5)  # the interpreter's start-up, but not the 0.6 s sleep
+        with open(os.devnull, "w") as null:
+            code, _ = store.run_measured(
+                [sys.executable, "-c", "import os, signal; os.kill(os.getpid(), signal.SIGTERM)"],
+                null, null)
+        self.assertEqual(code, -15)  # a signal as subprocess reports it
+
+
+STACKED = """scenario = "fake"
+seeds = [1, 2]
+out = "unused"
+[grid]
+x = [1, 3]
+[plot]
+x = "x"
+y = ["summary.a_s", "summary.b_s"]
+stacked = true
+total = "summary.t_s"
+ylabel = "time [s]"
+name = "stack"
+"""
+
+
+class StackedPlot(unittest.TestCase):
+    def test_bars_stack_the_parts_and_the_interval_is_the_totals(self):
+        folder = helpers.fresh_dir()
+        path = helpers.write(folder, STACKED)
+        out = os.path.join(folder, "out")
+        os.makedirs(out)
+        rows = ["x,kpi,n,mean,std,ci95_low,ci95_high"]
+        for x in (1, 3):  # parts x and 2x, total 3x with a half width of 0.5
+            rows += [f"{x},summary.a_s,2,{x},0.1,{x - 0.9},{x + 0.9}",
+                     f"{x},summary.b_s,2,{2 * x},0.1,{2 * x - 0.9},{2 * x + 0.9}",
+                     f"{x},summary.t_s,2,{3 * x},0.1,{3 * x - 0.5},{3 * x + 0.5}"]
+        with open(os.path.join(out, "summary.csv"), "w") as f:
+            f.write("\n".join(rows) + "\n")
+        import matplotlib.pyplot as plt
+        from campaign import plot
+        drawn = []
+        original = plt.Axes.errorbar
+
+        def record(ax, x, y, yerr=None, **kw):
+            drawn.append((list(x), list(y), list(yerr)))
+            return original(ax, x, y, yerr=yerr, **kw)
+
+        plt.Axes.errorbar = record
+        try:
+            paths = plot.plot(spec.load(path, out), out, {"x": "m"})
+        finally:
+            plt.Axes.errorbar = original
+        self.assertEqual(drawn, [([0, 1], [3.0, 9.0], [0.5, 0.5])])  # on top of a + b = 3x
+        for p in paths:
+            self.assertGreater(os.path.getsize(p), 1000)
+
+    def test_bad_stacked_sections(self):
+        folder = helpers.fresh_dir()
+        for text, message in (
+                (STACKED.replace("stacked = true", "stacked = 1"), "plot.stacked: must be true"),
+                (STACKED.replace("stacked = true", "stacked = false"),
+                 "plot.total: only with stacked = true"),
+                (STACKED.replace('name = "stack"', 'series = "x"'), "plot.series")):
+            path = helpers.write(folder, text)
+            r = helpers.campaign(["status", path, "--out", os.path.join(folder, "o")])
+            self.assertEqual(r.returncode, 2, text)
+            self.assertIn(message, r.stderr)
 
 
 if __name__ == "__main__":
