@@ -70,13 +70,21 @@ void LteParameters::Validate() const {
 }
 
 std::uint32_t SrsPeriodicityFor(std::uint32_t ues) {
-  // ns-3.37 aborts ("No info find in HARQ buffer") with periods below its default of 40 ms too.
+  // One SRS configuration index per UE context, and a period of P ms has P indices. ns-3.37's
+  // eNB RRC holds a context for every random access in progress too (a UE whose first attempt
+  // did not complete, e.g. its RAR did not fit in the subframe, starts another with a new
+  // context before the first one times out), and when the indices run out its MAC still
+  // schedules the RAR, for RNTI 0, and the scheduler aborts ("No info find in HARQ buffer for
+  // UE 0"). 40 UEs attaching at once with P = 40 did; 30 did not. So P >= 1.5 x UEs: room for
+  // half of the UEs to have a second random access pending (aerial-sensors' 100 sensor UAVs and
+  // 100 cars still fit in 320). Periods below ns-3's default of 40 ms abort too.
   static const std::uint32_t kPeriods[] = {40, 80, 160, 320};
   for (auto p : kPeriods) {
-    if (ues <= p) return p;
+    if (3 * ues <= 2 * p) return p;
   }
   throw Error("LTE: " + std::to_string(ues) +
-              " UEs exceed the 320 that one ns-3 eNB can serve (SRS periodicity)");
+              " UEs exceed the 213 that one ns-3 eNB can serve (SRS periodicity 320 ms, 1.5 "
+              "indices per UE)");
 }
 
 LteStack::LteStack(const LteParameters& parameters, const Environment* environment)

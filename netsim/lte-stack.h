@@ -58,8 +58,9 @@ struct LteParameters {
   void Validate() const;
 };
 
-/// SRS periodicity [ms] for `ues` UEs on one eNB: 40 (the ns-3 default), 80, 160 or 320.
-/// Throws Error above 320 UEs.
+/// SRS periodicity [ms] for `ues` UEs on one eNB: the smallest of 40 (the ns-3 default), 80,
+/// 160 and 320 with at least 1.5 SRS configuration indices per UE (contexts of random accesses
+/// in progress need them too). Throws Error above 213 UEs.
 std::uint32_t SrsPeriodicityFor(std::uint32_t ues);
 
 class LteStack {

@@ -166,6 +166,31 @@ TEST(AerialBaseStation, UavEnbIsCloserToItsClusterAndFasterThanTheStaticEnbWithF
   EXPECT_GT(uav["mean_ue_rate_bps"].get<double>(), fixed["mean_ue_rate_bps"].get<double>() * 1.2);
 }
 
+TEST(AerialBaseStation, FortyUesAttachToOneStaticEnb) {
+  // 40 UEs starting their random access together on one eNB aborted ns-3.37 at 29 ms ("No info
+  // find in HARQ buffer for UE 0") with a 40 ms SRS period: random accesses that are retried
+  // hold SRS indices too, and the 41st context had none. Now the run ends normally and every UE
+  // in coverage (mean SINR above 0 dB) receives its downlink; one at -130 dBm (seed 1: car17)
+  // may not.
+  const std::string out = FreshDir();
+  const CommandResult r =
+      RunScenario("aerial-base-station", out,
+                  {"--enb=static", "--ues=40", "--sim-time=2", "--seed=1", "--packet-size=100",
+                   "--interval=0.05", "--packet-log=false"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto lines = Lines(ReadFile(out + "/ue-kpis.csv"));
+  ASSERT_EQ(lines.size(), 41u);  // header + one row per UE
+  int served = 0;
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const auto f = Split(lines[i]);
+    ASSERT_GE(f.size(), 10u) << lines[i];
+    const bool received = std::stoi(f[3]) > 0;
+    served += received ? 1 : 0;
+    if (!f[9].empty() && std::stod(f[9]) > 0.0) EXPECT_TRUE(received) << lines[i];
+  }
+  EXPECT_GE(served, 35);
+}
+
 TEST(AerialBaseStation, UesJoinAndLeaveWithTheirCarsWithoutBreakingTheEpc) {
   // carA 0 s .. ~, carC from 2 s, carB from 20 s, carD from 40 s; a pool of 2 UEs is reused.
   const std::string out = FreshDir();

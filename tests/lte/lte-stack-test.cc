@@ -150,11 +150,15 @@ TEST(LteStack, ObstructionTraceCarriesBothLinkEnds) {
 }
 
 TEST(LteStack, SrsPeriodicityGrowsWithTheUes) {
+  // 1.5 indices per UE: P >= 1.5 x UEs (26 x 1.5 = 39, 27 x 1.5 = 40.5).
   EXPECT_EQ(SrsPeriodicityFor(1), 40u);
-  EXPECT_EQ(SrsPeriodicityFor(40), 40u);
-  EXPECT_EQ(SrsPeriodicityFor(41), 80u);
-  EXPECT_EQ(SrsPeriodicityFor(200), 320u);
-  EXPECT_THROW(SrsPeriodicityFor(321), Error);
+  EXPECT_EQ(SrsPeriodicityFor(26), 40u);
+  EXPECT_EQ(SrsPeriodicityFor(27), 80u);
+  EXPECT_EQ(SrsPeriodicityFor(40), 80u);  // aborted with 40 before
+  EXPECT_EQ(SrsPeriodicityFor(100), 160u);
+  EXPECT_EQ(SrsPeriodicityFor(200), 320u);  // aerial-sensors: 100 sensor UAVs + 100 cars
+  EXPECT_EQ(SrsPeriodicityFor(213), 320u);
+  EXPECT_THROW(SrsPeriodicityFor(214), Error);
 }
 
 TEST(LteStack, BadParametersNameTheOption) {
