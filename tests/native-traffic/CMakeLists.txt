@@ -6,7 +6,7 @@ skyroad_test(test-native-traffic
   LIBS skyroad-sumo-bridge PkgConfig::PUGIXML)
 if(SKYROAD_WITH_SUMO)
   skyroad_test(test-native-vs-sumo
-    SOURCES native-run.cc platoon-test.cc
+    SOURCES native-run.cc platoon-test.cc discharge-test.cc
     LIBS skyroad-sumo-bridge PkgConfig::PUGIXML)
 endif()
 skyroad_test(test-native-scenarios

@@ -37,7 +37,7 @@ Fcd ReadFcd(const std::string& path) {
     for (const pugi::xml_node& v : step.children("vehicle")) {
       fcd[{t, v.attribute("id").as_string()}] =
           FcdState{v.attribute("x").as_double(), v.attribute("y").as_double(),
-                   v.attribute("speed").as_double()};
+                   v.attribute("speed").as_double(), v.attribute("lane").as_string()};
     }
   }
   return fcd;

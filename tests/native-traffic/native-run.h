@@ -29,9 +29,10 @@ struct NativeRun {
   double time = 0.0;
 };
 
-/// One vehicle state of an fcd-output: (x, y, speed).
+/// One vehicle state of an fcd-output: (x, y, speed, lane).
 struct FcdState {
   double x = 0.0, y = 0.0, speed = 0.0;
+  std::string lane;
 };
 /// (time [ms], id) -> state.
 using Fcd = std::map<std::pair<long, std::string>, FcdState>;
