@@ -128,15 +128,51 @@ class NativeTraffic : public TrafficProvider, public RoadSource {
     const native::NativeCar* car = m_simulation->Find(target.Id());
     if (!car) throw Error("native traffic: no car '" + target.Id() + "'");
     const native::RoadNetwork& net = m_simulation->Net();
+    auto laneOf = [&](int index) -> const native::Lane& {
+      return net.lanes[static_cast<std::size_t>(index)];
+    };
+    // The lane the car drives on each route edge: its own on the current edge, then the one its
+    // connection towards the next edge ends on. Each edge's shape runs on through the internal
+    // lanes of that connection, so the route is as long as the car's path (a turn is its arc,
+    // not the chord between the two edges).
+    const std::size_t first = car->routeIndex;
+    const int current = (*car->route)[first];
+    int lane = laneOf(car->lane).edge == current
+                   ? car->lane
+                   : net.edges[static_cast<std::size_t>(current)].lanes.front();
     std::vector<std::string> edges;
     std::vector<std::vector<Vec3>> shapes;
     double length = 0.0;
-    for (std::size_t i = car->routeIndex; i < car->route->size() && length < kRouteAhead; ++i) {
+    for (std::size_t i = first; i < car->route->size() && length < kRouteAhead; ++i) {
       const native::Edge& edge = net.edges[static_cast<std::size_t>((*car->route)[i])];
-      const native::Lane& lane = net.lanes[static_cast<std::size_t>(edge.lanes.front())];
+      std::vector<Vec3> shape = laneOf(lane).shape;
+      length += laneOf(lane).cumulative.back();
+      int next = -1;
+      if (i + 1 < car->route->size()) {
+        const int nextEdge = (*car->route)[i + 1];
+        int link = net.LinkToEdge(lane, nextEdge);
+        for (std::size_t k = 0; link < 0 && k < edge.lanes.size(); ++k) {
+          link = net.LinkToEdge(edge.lanes[k], nextEdge);  // a lane change is due before it
+        }
+        if (link >= 0) {
+          const native::Link& k = net.links[static_cast<std::size_t>(link)];
+          next = k.to;
+          for (int via = k.via, guard = 0; via >= 0 && guard < 8; ++guard) {
+            const native::Lane& internal = laneOf(via);
+            if (!net.edges[static_cast<std::size_t>(internal.edge)].internal) break;
+            shape.insert(shape.end(), internal.shape.begin(), internal.shape.end());
+            length += internal.cumulative.back();
+            if (internal.links.empty()) break;
+            const native::Link& onward =
+                net.links[static_cast<std::size_t>(internal.links.front())];
+            via = onward.via >= 0 ? onward.via : onward.to;
+          }
+        }
+      }
       edges.push_back(edge.id);
-      shapes.push_back(lane.shape);
-      length += lane.cumulative.back();
+      shapes.push_back(std::move(shape));
+      if (next < 0) break;
+      lane = next;
     }
     target.SetRoute(std::move(edges), shapes);
   }

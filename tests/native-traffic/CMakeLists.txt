@@ -2,7 +2,7 @@
 # SUMO; the comparisons with the sumo binary run only in builds with SUMO.
 skyroad_test(test-native-traffic
   SOURCES native-run.cc idm-test.cc overtake-test.cc signal-test.cc network-test.cc
-    bad-input-test.cc
+    bad-input-test.cc predict-test.cc
   LIBS skyroad-sumo-bridge PkgConfig::PUGIXML)
 if(SKYROAD_WITH_SUMO)
   skyroad_test(test-native-vs-sumo
