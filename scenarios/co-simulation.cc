@@ -128,6 +128,7 @@ void CoSimulation::Run() {
   try {
     m_stepper->Start();
     const std::vector<EnbSiteInfo> enbs = WriteEnbSites(m_out.PathOf("enbs.csv"));
+#if SKYROAD_WITH_SUMO
     if (m_guiPois) {
       for (const EnbSiteInfo& e : enbs) {
         if (e.carrier.empty())
@@ -136,6 +137,7 @@ void CoSimulation::Run() {
           m_guiPois->MarkCarrier(e.carrier, e.cell);
       }
     }
+#endif
     m_scheduler.RunUntil(m_settings.simTime);
   } catch (const std::exception& e) {
     m_wallSeconds = m_progress->WallSeconds();

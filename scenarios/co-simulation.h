@@ -79,7 +79,9 @@ class CoSimulation {
   int m_demandCars = 0;
   std::unique_ptr<TrafficProvider> m_traffic;
   std::unique_ptr<MobilityStepper> m_stepper;
-  std::unique_ptr<class SumoGuiPois> m_guiPois;  // --sumo-gui: UAVs and eNBs as POIs
+  // --sumo-gui: UAVs and eNBs as POIs. A shared_ptr: its type is incomplete (and never built)
+  // without SUMO.
+  std::shared_ptr<class SumoGuiPois> m_guiPois;
   std::unique_ptr<TrajectoryWriter> m_trajectories;
   std::vector<std::function<void()>> m_finishers;
   std::function<std::string()> m_progressExtra;
