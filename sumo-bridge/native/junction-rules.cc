@@ -57,14 +57,23 @@ void NativeSimulation::Register(const NativeCar& car, int link, double seen, dou
   list.push_back(a);
 }
 
-bool NativeSimulation::LinkBlocked(const NativeCar& car, int link, double seen,
-                                   double vEnter) const {
+bool NativeSimulation::LinkBlocked(const NativeCar& car, int link, double seen, double vEnter,
+                                   At at) const {
   const Link& k = m_net.links[static_cast<std::size_t>(link)];
-  // A car on a crossing path inside the junction.
-  for (int c : k.conflicts) {
-    for (int lane : m_internalOfLink[static_cast<std::size_t>(c)]) {
+  // A car on a crossing path inside the junction: at a waiting point, on the lanes its internal
+  // junction watches.
+  if (at == At::kWaitingPoint) {
+    for (int lane : k.waitFoeLanes) {
       for (const Occupant& o : m_occupants[static_cast<std::size_t>(lane)]) {
         if (o.car != &car) return true;
+      }
+    }
+  } else if (at == At::kStopLine) {
+    for (int c : k.conflicts) {
+      for (int lane : m_internalOfLink[static_cast<std::size_t>(c)]) {
+        for (const Occupant& o : m_occupants[static_cast<std::size_t>(lane)]) {
+          if (o.car != &car) return true;
+        }
       }
     }
   }
@@ -75,13 +84,18 @@ bool NativeSimulation::LinkBlocked(const NativeCar& car, int link, double seen,
       target.front().back < type.length + type.idm.minGap) {
     return true;
   }
-  const char state = LinkState(link);
+  // The foes of a link with an internal junction are yielded to at its waiting point.
+  if (at == At::kEntry) return false;
+  // The link on from a waiting point is a minor one (the net's 'm'), whatever the signal shows by
+  // now.
+  const char state = at == At::kWaitingPoint ? 'm' : LinkState(link);
   const bool minor = state == 'g' || state == 'm' || state == '=' || state == 'o';
   if (!minor) return false;
   const double vMax = LaneMaxSpeed(car, car.lane);
+  const double across = at == At::kWaitingPoint ? k.lengthAfterWait : k.length;
   const double arrival = m_time + TravelTime(seen, vEnter, type.idm.accel, vMax);
   const double leave =
-      m_time + TravelTime(seen + k.length + type.length, vEnter, type.idm.accel, vMax);
+      m_time + TravelTime(seen + across + type.length, vEnter, type.idm.accel, vMax);
   const double margin = m_parameters.junctionGap;
   for (int f : k.foes) {
     for (const Approach& a : m_approaches[static_cast<std::size_t>(f)]) {

@@ -61,12 +61,18 @@ NativeSimulation::NativeSimulation(RoadNetwork net, Demand demand, NativeParamet
   for (const Link& k : m_net.links) {
     m_incoming[static_cast<std::size_t>(k.via >= 0 ? k.via : k.to)].push_back(k.from);
   }
+  m_waitLinkOfLane.assign(m_net.lanes.size(), -1);
   for (std::size_t l = 0; l < m_net.links.size(); ++l) {
     const Link& k = m_net.links[l];
+    if (k.waitLane >= 0)
+      m_waitLinkOfLane[static_cast<std::size_t>(k.waitLane)] = static_cast<int>(l);
+    // A car at a waiting point inside the junction (and before it) is not yet on the crossing.
+    bool pastWait = k.waitLane < 0;
     for (int lane = k.via, guard = 0; lane >= 0 && guard < 8; ++guard) {
       const Lane& here = m_net.lanes[static_cast<std::size_t>(lane)];
       if (!m_net.edges[static_cast<std::size_t>(here.edge)].internal) break;
-      m_internalOfLink[l].push_back(lane);
+      if (pastWait) m_internalOfLink[l].push_back(lane);
+      pastWait = pastWait || lane == k.waitLane;
       if (here.links.empty()) break;
       const Link& next = m_net.links[static_cast<std::size_t>(here.links.front())];
       lane = next.via >= 0 ? next.via : next.to;

@@ -108,7 +108,12 @@ class NativeSimulation {
                        bool sameLane, double& vHard) const;
   // junction-rules.cc
   char LinkState(int link) const;
-  bool LinkBlocked(const NativeCar& car, int link, double seen, double vEnter) const;
+  /// Where a car asks for a link: at the stop line for the whole crossing, at the stop line of a
+  /// link with an internal junction (only the exit is checked), or at that junction's waiting
+  /// point inside the crossing (foes and crossing paths).
+  enum class At { kStopLine, kEntry, kWaitingPoint };
+  bool LinkBlocked(const NativeCar& car, int link, double seen, double vEnter,
+                   At at = At::kStopLine) const;
   void Register(const NativeCar& car, int link, double seen, double speed, bool willPass);
   // lane-changer.cc
   void ChangeLanes();
@@ -142,7 +147,9 @@ class NativeSimulation {
   std::vector<int> m_busyLanes;
   std::vector<std::vector<int>> m_feeders;          // internal lanes leading into each lane
   std::vector<std::vector<int>> m_incoming;         // every lane leading into each lane
-  std::vector<std::vector<int>> m_internalOfLink;   // internal lanes of each link
+  std::vector<std::vector<int>> m_internalOfLink;   // internal lanes of each link (past its
+                                                    // waiting point)
+  std::vector<int> m_waitLinkOfLane;                // link whose waiting point ends the lane
   std::vector<std::vector<Approach>> m_approaches;  // by link: claims from the previous step
   std::vector<std::vector<Approach>> m_nextApproaches;
   std::vector<int> m_touchedLinks;

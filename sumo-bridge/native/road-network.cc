@@ -322,21 +322,44 @@ RoadNetwork ReadRoadNetwork(const std::string& path) {
     net.lanes[static_cast<std::size_t>(from)].links.push_back(index);
     net.links.push_back(link);
   }
-  // Junction, request index and length of links from normal lanes: walk their internal lanes.
+  // Internal junctions (id = the internal lane they sit on) and the internal lanes they watch.
+  std::unordered_map<int, std::vector<int>> internalJunctionFoes;
+  for (std::size_t j = 0; j < net.junctions.size(); ++j) {
+    if (net.junctions[j].kind != JunctionKind::kInternal) continue;
+    auto at = net.laneIndex.find(net.junctions[j].id);
+    if (at == net.laneIndex.end()) continue;
+    std::vector<int>& foes = internalJunctionFoes[at->second];
+    for (const std::string& id : internalIds[j]) {
+      auto it = net.laneIndex.find(id);
+      if (it != net.laneIndex.end()) foes.push_back(it->second);
+    }
+  }
+  // Junction, request index and length of links from normal lanes: walk their internal lanes. The
+  // junction's intLanes name the lane after the internal junction where there is one, so a
+  // request lane later than the first internal lane marks the waiting point before it.
   for (std::size_t l = 0; l < net.links.size(); ++l) {
     Link& link = net.links[l];
     if (link.via < 0 || net.edges[static_cast<std::size_t>(net.lanes[link.from].edge)].internal)
       continue;
+    int previous = -1;
     for (int lane = link.via, guard = 0; lane >= 0 && guard < 8; ++guard) {
       if (!net.edges[static_cast<std::size_t>(net.lanes[lane].edge)].internal) break;
       link.length += net.lanes[lane].length;
+      if (link.waitLane >= 0) link.lengthAfterWait += net.lanes[lane].length;
       auto it = requestOfLane.find(lane);
       if (it != requestOfLane.end() && link.request < 0) {
         link.junction = it->second.first;
         link.request = it->second.second;
         net.junctions[static_cast<std::size_t>(link.junction)]
             .requestLinks[static_cast<std::size_t>(link.request)] = static_cast<int>(l);
+        auto foes = internalJunctionFoes.find(lane);
+        if (previous >= 0 && foes != internalJunctionFoes.end()) {
+          link.waitLane = previous;
+          link.waitFoeLanes = foes->second;
+          link.lengthAfterWait = net.lanes[lane].length;
+        }
       }
+      previous = lane;
       lane = nextOfInternal[static_cast<std::size_t>(lane)];
     }
   }

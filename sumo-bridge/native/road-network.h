@@ -31,6 +31,12 @@ struct Link {
   std::vector<int> foes;  ///< links this link yields to (the junction's response matrix)
   std::vector<int> conflicts;  ///< links whose paths cross or merge with this one (foes matrix)
   double length = 0.0;  ///< [m] through the junction (sum of the internal lanes), 0 without via
+  /// With an internal junction (a left turn's waiting point inside the junction): the internal
+  /// lane whose end is that point, else -1. The link's foes are then yielded to there, not at the
+  /// stop line.
+  int waitLane = -1;
+  std::vector<int> waitFoeLanes;  ///< internal lanes that must be clear to leave the waiting point
+  double lengthAfterWait = 0.0;   ///< [m] from the waiting point to the end of the junction
 };
 
 struct Lane {

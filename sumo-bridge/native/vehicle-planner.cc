@@ -90,7 +90,13 @@ void NativeSimulation::Plan(NativeCar& car) {
   double seenNonInternal = 0.0;
   bool hadNonInternal = false;
   bool registered = false;
-  bool stopped = false;                               // a stop line ends the look-ahead
+  bool stopped = false;  // a stop line ends the look-ahead
+  // [m] to the stop line of the junction being crossed (negative inside it, on its first lane).
+  double entrySeen =
+      m_net.edges[static_cast<std::size_t>(m_net.lanes[static_cast<std::size_t>(lane)].edge)]
+              .internal
+          ? -car.pos
+          : seen;
   double vHard = std::numeric_limits<double>::max();  // reaches a leader or a red line
   v = std::min(v, LeaderSpeedOn(car, lane, seen, v0, desired, true, vHard));
   for (int guard = 0; guard < 64; ++guard) {
@@ -131,7 +137,8 @@ void NativeSimulation::Plan(NativeCar& car) {
         stopped = true;
         break;
       }
-      if (canBrake && LinkBlocked(car, link, seen, v)) {
+      const bool waitsInside = k.waitLane >= 0;
+      if (canBrake && LinkBlocked(car, link, seen, v, waitsInside ? At::kEntry : At::kStopLine)) {
         v = vWait;
         guardBeyond();
         car.yielding = true;
@@ -140,8 +147,29 @@ void NativeSimulation::Plan(NativeCar& car) {
         stopped = true;
         break;
       }
-      if (!registered) {
+      // With an internal junction the car announces itself at its waiting point (below).
+      if (!registered && !waitsInside) {
         Register(car, link, seen, v, true);
+        registered = true;
+      }
+      entrySeen = seen;
+    } else if (const int waitLink = m_waitLinkOfLane[static_cast<std::size_t>(lane)];
+               waitLink >= 0) {
+      // The waiting point inside the junction at this lane's end (a left turn's internal
+      // junction): yield there to the link's foes, SUMO's MSInternalJunction.
+      const double stopDist = std::max(0.0, seen - kPositionEps);
+      const bool canBrake = stopDist >= idm.BrakeGap(v0);
+      if (canBrake && LinkBlocked(car, waitLink, seen, v, At::kWaitingPoint)) {
+        v = std::min(v, idm.StopSpeed(v0, stopDist, desired));
+        LeaderSpeedOn(car, next, seen, v0, desired, false, vHard);
+        car.yielding = true;
+        if (!registered) Register(car, waitLink, entrySeen, v0, false);
+        registered = true;
+        stopped = true;
+        break;
+      }
+      if (!registered) {
+        Register(car, waitLink, entrySeen, v, true);
         registered = true;
       }
     }

@@ -1,5 +1,5 @@
 // Queue discharge at a traffic light against SUMO's own: the signalised crossing of
-// tests/data/native/cross.net.xml with the demand of signal.rou.xml run by the
+// tests/data/native/cross.net.xml with the demand of signal.rou.xml or left.rou.xml run by the
 // sumo binary with carFollowModel="IDM" (fcd-output with the lane) and by the native model. For
 // each green of a link, the cars whose front crosses the stop line (first seen on the link's
 // internal lane) during the green and the yellow after it must be within 15 % of SUMO's count for
@@ -134,6 +134,17 @@ void ExpectDischargeLikeSumo(const std::string& name, const std::map<std::string
 TEST(NativeDischarge, SaturatedStraightApproachesLikeSumo) {
   // West straight (WC -> CE, tl index 10) and north straight (NC -> CS, index 1).
   ExpectDischargeLikeSumo("signal", {{":C_10_0", 10}, {":C_1_0", 1}}, 0.15);
+}
+
+// Permissive left turns from the west (green minor 'g') against the straight flow from the east
+// (one car every 12 s), with straight cars behind them on the same lane (both one every 5 s, more
+// than the lane discharges): the left turner at the head of the queue drives to its waiting point
+// inside the junction, takes a gap, and the last one clears the junction after the yellow. Waiting
+// at the stop line instead discharged 5 left turners per green against SUMO's 6.
+TEST(NativeDischarge, PermissiveLeftTurnsLikeSumo) {
+  // West left (WC -> CN, first internal lane :C_11_0, index 11), west straight (index 10) and
+  // east straight (EC -> CW, index 4).
+  ExpectDischargeLikeSumo("left", {{":C_11_0", 11}, {":C_10_0", 10}, {":C_4_0", 4}}, 0.15);
 }
 
 }  // namespace

@@ -68,8 +68,8 @@ TEST(NativeNetworks, OsmImportForTenMinutes) {
   const double mean = t.speedSum / static_cast<double>(t.carSteps);
   EXPECT_GT(mean, 1.5);
   EXPECT_LT(run.Sim().Teleports(), 25u) << "deadlock recoveries";
-  std::printf("osm: mean speed %.2f m/s, %zu deadlock recoveries, %zu cars left\n", mean,
-              run.Sim().Teleports(), run.Sim().Cars().size());
+  std::printf("osm: mean speed %.2f m/s, %zu deadlock recoveries, %zu inserted, %zu cars left\n",
+              mean, run.Sim().Teleports(), run.Sim().DepartedTotal(), run.Sim().Cars().size());
 }
 
 }  // namespace
