@@ -101,7 +101,7 @@ bool NativeSimulation::TryChange(NativeCar& car, int direction) {
   const double pos = std::min(car.pos, to.length);
   const Neighbours there =
       Around(m_occupants[static_cast<std::size_t>(target)], &car, pos, type.length);
-  if (there.overlap) return false;
+  if (there.overlap) return mandatory && TrySwap(car, target, horizon);
   const double minGap = type.idm.minGap;
   double gapFront = there.leader ? there.leader->back - pos - minGap : kFree;
   double leaderSpeed = there.leader ? there.leader->car->speed : 0.0;
@@ -184,6 +184,52 @@ bool NativeSimulation::TryChange(NativeCar& car, int direction) {
   car.pos = pos;
   car.lastChange = m_time;
   AddOccupant(car, false);  // the lanes behind keep their entries
+  return true;
+}
+
+bool NativeSimulation::TrySwap(NativeCar& car, int target, double horizon) {
+  // Two cars standing side by side, each needing the other's lane for its route (at a lane's end
+  // before a junction both wait for a gap that the other one fills): they exchange places.
+  if (car.speed >= 0.1 || !car.behind.empty()) return false;
+  const double length = TypeOf(car).length;
+  NativeCar* other = nullptr;
+  for (const Occupant& o : m_occupants[static_cast<std::size_t>(target)]) {
+    if (o.back < car.pos && o.front > car.pos - length) {
+      if (other) return false;  // more than one car alongside
+      other = o.car;
+    }
+  }
+  if (!other || other->lane != target || other->speed >= 0.1 || !other->behind.empty())
+    return false;
+  const double reachOwn = Reach(target, *other, horizon + other->pos) - other->pos;
+  const double reachOurs = Reach(car.lane, *other, horizon + other->pos) - other->pos;
+  if (!(reachOwn < horizon && reachOurs > reachOwn + 1e-6)) return false;
+  // Each takes the other's place; nobody else may be in the way there.
+  auto clear = [&](int lane, double front, double carLength) {
+    for (const Occupant& o : m_occupants[static_cast<std::size_t>(lane)]) {
+      if (o.car == &car || o.car == other) continue;
+      if (o.back < front && o.front > front - carLength) return false;
+    }
+    return front - carLength >= 0.0;
+  };
+  const double carPos = car.pos, otherPos = other->pos;
+  const int carLane = car.lane;
+  if (!clear(target, otherPos, length) || !clear(carLane, carPos, TypeOf(*other).length))
+    return false;
+  for (int lane : {carLane, target}) {
+    auto& list = m_occupants[static_cast<std::size_t>(lane)];
+    list.erase(std::remove_if(list.begin(), list.end(),
+                              [&](const Occupant& o) { return o.car == &car || o.car == other; }),
+               list.end());
+  }
+  car.lane = target;
+  car.pos = otherPos;
+  other->lane = carLane;
+  other->pos = carPos;
+  car.lastChange = other->lastChange = m_time;
+  AddOccupant(car, false);
+  AddOccupant(*other, false);
+  ++m_swaps;
   return true;
 }
 

@@ -75,6 +75,8 @@ class NativeSimulation {
   std::size_t DepartedTotal() const { return m_departedTotal; }
   /// Deadlock recoveries so far (cars moved ahead after teleportTime standing).
   std::size_t Teleports() const { return m_teleports; }
+  /// Pairs of standing cars that exchanged lanes because each needed the other's (TrySwap).
+  std::size_t Swaps() const { return m_swaps; }
   /// Pairs of cars overlapping on a lane in the current state (bumper to bumper < -1 mm).
   std::size_t Overlaps() const;
   /// The first overlapping pairs, for messages ("lane: car [back, front] / car [back, front]").
@@ -118,6 +120,8 @@ class NativeSimulation {
   // lane-changer.cc
   void ChangeLanes();
   bool TryChange(NativeCar& car, int direction);
+  /// Exchanges `car` with the standing car beside it on `target` when each needs the other's lane.
+  bool TrySwap(NativeCar& car, int target, double horizon);
   /// Distance [m] from the start of `lane` the car can follow its route without changing lanes,
   /// up to `limit`.
   double Reach(int lane, const NativeCar& car, double limit) const;
@@ -157,6 +161,7 @@ class NativeSimulation {
   std::vector<std::string> m_arrived;
   std::size_t m_departedTotal = 0;
   std::size_t m_teleports = 0;
+  std::size_t m_swaps = 0;
 };
 
 }  // namespace native

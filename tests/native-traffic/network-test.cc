@@ -47,13 +47,17 @@ TEST(NativeNetworks, GridWith400CarsForTenMinutes) {
   EXPECT_EQ(run.Sim().DepartedTotal(), 400u);
   EXPECT_EQ(t.maxActive, 400u);
   // Looping routes on 150 m blocks with 42 s greens: a mean speed of a few m/s (limit 13.89 m/s,
-  // cars capped at 14 m/s), neither standing nor free-flowing.
+  // cars capped at 14 m/s), neither standing nor free-flowing. sumo 1.15 on the same files with
+  // carFollowModel="IDM" added to the vType (--seed 5 --end 600 --time-to-teleport 300, summary
+  // output): mean speed 5.31 m/s, no teleport; the native model must be within 15 % of that speed.
   const double mean = t.speedSum / static_cast<double>(t.carSteps);
-  EXPECT_GT(mean, 3.0);
-  EXPECT_LT(mean, 12.0);
-  // Each recovery is reported on stderr; 400 looping cars on this grid jam a few corners.
-  EXPECT_LT(run.Sim().Teleports(), 40u) << "deadlock recoveries";
-  std::printf("grid: mean speed %.2f m/s, %zu deadlock recoveries\n", mean, run.Sim().Teleports());
+  EXPECT_GT(mean, 5.31 * 0.85);
+  EXPECT_LT(mean, 5.31 * 1.15);
+  // Each recovery is reported on stderr. Before standing cars that need each other's lane swapped,
+  // two of them at a lane's end locked a corner and there were 22 recoveries in the 10 minutes.
+  EXPECT_LE(run.Sim().Teleports(), 3u) << "deadlock recoveries";
+  std::printf("grid: mean speed %.2f m/s, %zu deadlock recoveries, %zu swaps\n", mean,
+              run.Sim().Teleports(), run.Sim().Swaps());
 }
 
 TEST(NativeNetworks, OsmImportForTenMinutes) {
