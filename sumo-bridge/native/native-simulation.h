@@ -75,6 +75,8 @@ class NativeSimulation {
   std::size_t DepartedTotal() const { return m_departedTotal; }
   /// Deadlock recoveries so far (cars moved ahead after teleportTime standing).
   std::size_t Teleports() const { return m_teleports; }
+  /// Pairs of standing cars that exchanged lanes because each needed the other's (TrySwap).
+  std::size_t Swaps() const { return m_swaps; }
   /// Pairs of cars overlapping on a lane in the current state (bumper to bumper < -1 mm).
   std::size_t Overlaps() const;
   /// The first overlapping pairs, for messages ("lane: car [back, front] / car [back, front]").
@@ -108,11 +110,18 @@ class NativeSimulation {
                        bool sameLane, double& vHard) const;
   // junction-rules.cc
   char LinkState(int link) const;
-  bool LinkBlocked(const NativeCar& car, int link, double seen, double vEnter) const;
+  /// Where a car asks for a link: at the stop line for the whole crossing, at the stop line of a
+  /// link with an internal junction (only the exit is checked), or at that junction's waiting
+  /// point inside the crossing (foes and crossing paths).
+  enum class At { kStopLine, kEntry, kWaitingPoint };
+  bool LinkBlocked(const NativeCar& car, int link, double seen, double vEnter,
+                   At at = At::kStopLine) const;
   void Register(const NativeCar& car, int link, double seen, double speed, bool willPass);
   // lane-changer.cc
   void ChangeLanes();
   bool TryChange(NativeCar& car, int direction);
+  /// Exchanges `car` with the standing car beside it on `target` when each needs the other's lane.
+  bool TrySwap(NativeCar& car, int target, double horizon);
   /// Distance [m] from the start of `lane` the car can follow its route without changing lanes,
   /// up to `limit`.
   double Reach(int lane, const NativeCar& car, double limit) const;
@@ -142,7 +151,9 @@ class NativeSimulation {
   std::vector<int> m_busyLanes;
   std::vector<std::vector<int>> m_feeders;          // internal lanes leading into each lane
   std::vector<std::vector<int>> m_incoming;         // every lane leading into each lane
-  std::vector<std::vector<int>> m_internalOfLink;   // internal lanes of each link
+  std::vector<std::vector<int>> m_internalOfLink;   // internal lanes of each link (past its
+                                                    // waiting point)
+  std::vector<int> m_waitLinkOfLane;                // link whose waiting point ends the lane
   std::vector<std::vector<Approach>> m_approaches;  // by link: claims from the previous step
   std::vector<std::vector<Approach>> m_nextApproaches;
   std::vector<int> m_touchedLinks;
@@ -150,6 +161,7 @@ class NativeSimulation {
   std::vector<std::string> m_arrived;
   std::size_t m_departedTotal = 0;
   std::size_t m_teleports = 0;
+  std::size_t m_swaps = 0;
 };
 
 }  // namespace native
