@@ -7,6 +7,45 @@
 
 namespace skyroad {
 
+namespace {
+
+/// True if `s` is well-formed UTF-8 (RFC 3629: no overlong forms, no surrogates, at most
+/// U+10FFFF), the text run.json can hold.
+bool IsUtf8(const std::string& s) {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    std::size_t length = 0;
+    unsigned char low = 0x80, high = 0xBF;  // range of the second byte
+    if (c >= 0xC2 && c <= 0xDF) {
+      length = 2;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+      length = 3;
+      if (c == 0xE0) low = 0xA0;
+      if (c == 0xED) high = 0x9F;
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      length = 4;
+      if (c == 0xF0) low = 0x90;
+      if (c == 0xF4) high = 0x8F;
+    } else {
+      return false;
+    }
+    if (i + length > s.size()) return false;
+    for (std::size_t k = 1; k < length; ++k) {
+      const auto d = static_cast<unsigned char>(s[i + k]);
+      if (d < (k == 1 ? low : 0x80) || d > (k == 1 ? high : 0xBF)) return false;
+    }
+    i += length;
+  }
+  return true;
+}
+
+}  // namespace
+
 void ParameterSet::Declare(ParameterSpec spec) {
   if (m_specs.count(spec.name))
     throw Error("internal: parameter --" + spec.name + " declared twice (use SetDefault)");
@@ -36,6 +75,9 @@ void ParameterSet::Parse(const std::vector<std::string>& arguments) {
       m_given[name] = "true";
     } else {
       m_given[name] = argument.substr(eq + 1);
+      if (!IsUtf8(m_given[name])) {
+        throw Error("option --" + name + ": the value is not valid UTF-8 text (run.json holds it)");
+      }
     }
     if (it->second.flag) Flag(name);  // validates the value now
   }

@@ -4,6 +4,7 @@
 # the campaign files (Python) by tests/fuzz/campaign_fuzz.py the same way.
 # Exits non-zero if any target finds a crash, a leak or undefined behaviour; the input that did it
 # is left in build-fuzz/findings/NAME/ (turn it into a test, then fix).
+# libFuzzer draws its mutations from FUZZ_SEED (default 1): the same seed repeats a run.
 #   scripts/fuzz.sh [SECONDS] [TARGET...]
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -32,7 +33,7 @@ for name in "${targets[@]}"; do
     run=(/usr/bin/python3 "$here/tests/fuzz/campaign_fuzz.py" --seconds="$seconds"
          --findings="$findings" "$work")
   else
-    run=("$build/tests/fuzz/fuzz-$name" -max_total_time="$seconds" -max_len=4096 -timeout=10
+    run=("$build/tests/fuzz/fuzz-$name" -seed="${FUZZ_SEED:-1}" -max_total_time="$seconds" -max_len=4096 -timeout=10
          -print_final_stats=1 -artifact_prefix="$findings/" "$work")
   fi
   if ! "${run[@]}" >"$build/$name.log" 2>&1; then

@@ -21,8 +21,9 @@ if [ "${1:-}" = "--sanitize" ]; then
   # Left out of the sanitizer run (regular expression for ctest -E), each for its reason:
   # viewer.Browser and viewer.PlotScene run node + chromium and Debian's Python on the replay
   # files, no code of ours is in those processes (viewer.MakeRuns, which writes the files with
-  # skyroad, does run).
-  sanitize_exclude='^viewer\.(Browser|PlotScene)$'
+  # skyroad, does run). UavEnergy.ModelFiguresAreMadeByOneCommandEach builds the bench programs
+  # its figure scripts run, which the sanitizer build leaves out (SKYROAD_BUILD_BENCH=OFF).
+  sanitize_exclude='^(viewer\.(Browser|PlotScene)|UavEnergy\.ModelFiguresAreMadeByOneCommandEach)$'
   set -- -E "$sanitize_exclude" "$@"
 else
   "$here/scripts/build.sh"

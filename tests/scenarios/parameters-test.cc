@@ -53,6 +53,18 @@ TEST(Parameters, BadOptionsNameTheOption) {
   EXPECT_THAT(ErrorOf({"--"}), HasSubstr("unexpected argument"));
 }
 
+TEST(Parameters, ValuesThatAreNotUtf8NameTheOption) {
+  // Found by the parameters fuzz target: run.json's writer threw on these bytes.
+  const std::string notUtf8 = "--name=1\x80";
+  EXPECT_THAT(ErrorOf({notUtf8}), HasSubstr("option --name: the value is not valid UTF-8"));
+  EXPECT_THAT(ErrorOf({"--name=\xC0\xAF"}), HasSubstr("not valid UTF-8"));      // overlong '/'
+  EXPECT_THAT(ErrorOf({"--name=\xED\xA0\x80"}), HasSubstr("not valid UTF-8"));  // surrogate
+  EXPECT_THAT(ErrorOf({"--name=\xE2\x82"}), HasSubstr("not valid UTF-8"));      // truncated
+  EXPECT_EQ(ErrorOf({"--name=Dortmund-S\xC3\xBC"
+                     "d \xE2\x82\xAC \xF0\x9F\x9A\x81"}),
+            "no error");
+}
+
 TEST(Parameters, BadValuesNameTheOption) {
   auto positive = [](const ParameterSet& p) { p.Positive("sim-time"); };
   EXPECT_THAT(ErrorOf({"--sim-time=0"}, positive), HasSubstr("--sim-time: must be > 0, got 0"));
