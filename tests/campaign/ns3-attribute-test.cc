@@ -5,7 +5,6 @@
 
 #include <ns3/double.h>
 #include <ns3/lte-enb-rrc.h>
-#include <ns3/uinteger.h>
 #include <ns3/yans-wifi-phy.h>
 
 #include "core/error.h"
@@ -47,10 +46,16 @@ TEST(Ns3Attributes, SetAsTheDefaultOfNewObjectsAndListedForRunJson) {
   std::vector<std::string> rest;
   ApplyNs3Attributes(TakeNs3Attributes(
       {"--ns3::LteEnbRrc::SrsPeriodicity=80", "--ns3::WifiPhy::RxSensitivity=-90.5"}, rest));
-  auto rrc = ns3::CreateObject<ns3::LteEnbRrc>();
-  ns3::UintegerValue srs;
-  rrc->GetAttribute("SrsPeriodicity", srs);
-  EXPECT_EQ(srs.Get(), 80u);
+  // A new object takes the changed default. (The SRS default is read from the TypeId: a bare
+  // LteEnbRrc leaks its SAP objects in ns-3.37, which LeakSanitizer reports.)
+  auto phy = ns3::CreateObject<ns3::YansWifiPhy>();
+  ns3::DoubleValue sensitivity;
+  phy->GetAttribute("RxSensitivity", sensitivity);
+  EXPECT_DOUBLE_EQ(sensitivity.Get(), -90.5);
+  phy->Dispose();
+  ns3::TypeId::AttributeInformation info;
+  ASSERT_TRUE(ns3::LteEnbRrc::GetTypeId().LookupAttributeByName("SrsPeriodicity", &info));
+  EXPECT_EQ(info.initialValue->SerializeToString(info.checker), "80");
   const nlohmann::json changed = ChangedNs3AttributeDefaults();
   EXPECT_EQ(changed.at("ns3::LteEnbRrc::SrsPeriodicity"), "80");
   EXPECT_EQ(changed.at("ns3::WifiPhy::RxSensitivity"), "-90.5");
