@@ -23,7 +23,10 @@ if [ "${1:-}" = "--sanitize" ]; then
   # files, no code of ours is in those processes (viewer.MakeRuns, which writes the files with
   # skyroad, does run). UavEnergy.ModelFiguresAreMadeByOneCommandEach builds the bench programs
   # its figure scripts run, which the sanitizer build leaves out (SKYROAD_BUILD_BENCH=OFF).
-  sanitize_exclude='^(viewer\.(Browser|PlotScene)|UavEnergy\.ModelFiguresAreMadeByOneCommandEach)$'
+  # campaign.test_case_studies probes every campaign point with skyroad (tens of runs, 100-UE LTE
+  # cells among them): the longest test by far under ASan, and the scenarios it runs are covered by
+  # their own tests here.
+  sanitize_exclude='^(viewer\.(Browser|PlotScene)|UavEnergy\.ModelFiguresAreMadeByOneCommandEach|campaign\.test_case_studies)$'
   set -- -E "$sanitize_exclude" "$@"
 else
   "$here/scripts/build.sh"
