@@ -43,6 +43,23 @@ if(SKYROAD_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The skyroad program allocates through jemalloc (Debian's libjemalloc-dev): ns-3 allocates and
+# frees packets, events and spectrum values per TTI and per frame, and jemalloc does that about a
+# seventh faster than glibc's malloc with the same results (docs/benchmarks.md, "A faster LTE
+# set-up"). Off under the sanitizers, which bring their own allocator.
+option(SKYROAD_JEMALLOC "Link the skyroad program with jemalloc" ON)
+if(SKYROAD_SANITIZE)
+  set(SKYROAD_JEMALLOC OFF)
+endif()
+if(SKYROAD_JEMALLOC)
+  find_library(JEMALLOC_LIBRARY NAMES jemalloc)
+  if(NOT JEMALLOC_LIBRARY)
+    message(WARNING "jemalloc was not found (Debian: libjemalloc-dev): skyroad uses glibc's "
+      "malloc, about a seventh slower (pass -DSKYROAD_JEMALLOC=OFF to silence this)")
+    set(SKYROAD_JEMALLOC OFF)
+  endif()
+endif()
+
 # Warnings apply to our code only (targets created below), not to dependencies.
 set(SKYROAD_WARNINGS -Wall -Wextra)
 

@@ -17,6 +17,7 @@ new=$build/skyroad
 repeats=${1:-3}
 sim=${2:-10}
 work=${WORK:-$(mktemp -d)}
+mkdir -p "$work"
 median() { sort -n | awk '{a[NR]=$1} END {print (NR % 2) ? a[(NR+1)/2] : (a[NR/2] + a[NR/2+1]) / 2}'; }
 cpu() {  # BINARY ARGS... : CPU seconds of the whole process
   local bin=$1

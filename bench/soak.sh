@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
-# Memory over a paper-length run: 30 simulated minutes of v2v-broadcast (100 cars) and of
-# aerial-base-station (25 UEs), the packet logs off (a 30-minute packets.csv is gigabytes).
-# The resident set size (VmRSS) of the skyroad process is sampled every PERIOD seconds of wall
-# time together with the simulated time of its latest progress line; the table gives the
-# anonymous part (RssAnon, the heap) at the start (10 % of the simulated time, after set-up), the middle (50 %) and the end, and
-# the peak. The two runs go side by side (RSS does not depend on the load).
-#   usage: bench/soak.sh [SIM_TIME] [PERIOD]      BUILD=... picks another build folder; WORK=DIR
+# Memory over a paper-length run: 30 simulated minutes of v2v-broadcast (100 cars), of
+# aerial-base-station (25 UEs) and of aerial-sensors over LTE (25 cars, 25 UAVs), the packet logs
+# off (a 30-minute packets.csv is gigabytes). The resident set size (VmRSS) of the skyroad process
+# is sampled every PERIOD seconds of wall time together with the simulated time of its latest
+# progress line; the table gives the anonymous part (RssAnon, the heap) at the start (10 % of the
+# simulated time, after set-up), the middle (50 %) and the end, and the peak. The runs go side by
+# side (RSS does not depend on the load).
+#   usage: bench/soak.sh [SIM_TIME] [PERIOD]      BUILD=... picks another build folder; RUNS="..."
+#   a subset of v2v-broadcast aerial-base-station aerial-sensors (all by default); WORK=DIR
 #   keeps the samples (DIR/*.samples: simulated time [s], VmRSS [kB], RssAnon [kB]) to look at
 #   while it runs
 set -euo pipefail
@@ -13,6 +15,7 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 build=${BUILD:-$here/build}
 sim=${1:-1800}
 period=${2:-5}
+selected=${RUNS:-v2v-broadcast aerial-base-station aerial-sensors}
 if [ -n "${WORK:-}" ]; then
   work=$WORK
   mkdir -p "$work"
@@ -65,7 +68,13 @@ echo "Simulated time $sim s, RSS sampled every $period s of wall time ($(date -u
 echo
 echo "| run | wall [s] | RssAnon start [MB] | middle [MB] | end [MB] | peak [MB] | end vs middle |"
 echo "|---|---|---|---|---|---|---|"
-soak v2v-broadcast-100-cars v2v-broadcast --cars=100 >"$work/row-1" &
-soak aerial-base-station-25-ues aerial-base-station --ues=25 >"$work/row-2" &
+declare -A runs=(
+  [v2v-broadcast]="v2v-broadcast-100-cars v2v-broadcast --cars=100"
+  [aerial-base-station]="aerial-base-station-25-ues aerial-base-station --ues=25"
+  [aerial-sensors]="aerial-sensors-lte-25-ues aerial-sensors --tech=lte --ues=25"
+)
+for run in $selected; do
+  soak ${runs[$run]} >"$work/row-$run" &
+done
 wait
-cat "$work/row-1" "$work/row-2"
+for run in $selected; do cat "$work/row-$run"; done

@@ -40,7 +40,7 @@ ns3::TypeId ObstacleShadowingLossModel::GetTypeId() {
                         ns3::MakeDoubleAccessor(&ObstacleShadowingLossModel::m_cacheResolution),
                         ns3::MakeDoubleChecker<double>(0.0))
           .AddAttribute("CacheCapacity", "Entries kept in the cache before it is cleared [pairs]",
-                        ns3::UintegerValue(1 << 20),
+                        ns3::UintegerValue(kDefaultLinkCacheCapacity),
                         ns3::MakeUintegerAccessor(&ObstacleShadowingLossModel::m_cacheCapacity),
                         ns3::MakeUintegerChecker<std::uint32_t>(1))
           .AddTraceSource(
@@ -56,25 +56,11 @@ ObstacleShadowingLossModel::ObstacleShadowingLossModel()
     : m_beta(kDefaultBetaDb),
       m_gamma(kDefaultGammaDbPerM),
       m_cacheResolution(0.0),
-      m_cacheCapacity(1 << 20) {}
+      m_cacheCapacity(kDefaultLinkCacheCapacity) {}
 
 void ObstacleShadowingLossModel::SetEnvironment(Environment environment) {
   m_environment = std::move(environment);
-  m_cache.clear();
-}
-
-bool ObstacleShadowingLossModel::Key::operator==(const Key& o) const {
-  return std::equal(q, q + 6, o.q);
-}
-
-std::size_t ObstacleShadowingLossModel::KeyHash::operator()(const Key& k) const {
-  std::uint64_t h = 1469598103934665603ull;
-  for (const std::int64_t v : k.q) {
-    h ^= static_cast<std::uint64_t>(v);
-    h *= 1099511628211ull;
-    h ^= h >> 29;
-  }
-  return static_cast<std::size_t>(h);
+  m_cache.Clear();
 }
 
 ObstacleShadowingLossModel::Obstruction ObstacleShadowingLossModel::Lookup(const ns3::Vector& a,
@@ -86,23 +72,8 @@ ObstacleShadowingLossModel::Obstruction ObstacleShadowingLossModel::Lookup(const
     return Obstruction{t.walls, t.insideDistance, t.exceeded};
   };
   if (m_cacheResolution <= 0.0) return trace();
-  Key key;
-  const double inv = 1.0 / m_cacheResolution;
-  std::int64_t qa[3] = {std::llround(a.x * inv), std::llround(a.y * inv), std::llround(a.z * inv)};
-  std::int64_t qb[3] = {std::llround(b.x * inv), std::llround(b.y * inv), std::llround(b.z * inv)};
-  if (std::lexicographical_compare(qb, qb + 3, qa, qa + 3)) std::swap(qa, qb);
-  std::copy(qa, qa + 3, key.q);
-  std::copy(qb, qb + 3, key.q + 3);
-  const auto it = m_cache.find(key);
-  if (it != m_cache.end()) {
-    ++m_hits;
-    return it->second;
-  }
-  ++m_misses;
-  if (m_cache.size() >= m_cacheCapacity) m_cache.clear();
-  const Obstruction o = trace();
-  if (!o.exceeded) m_cache.emplace(key, o);
-  return o;
+  return m_cache.Get(a, b, m_cacheResolution, m_cacheCapacity, trace,
+                     [](const Obstruction& o) { return !o.exceeded; });
 }
 
 double ObstacleShadowingLossModel::ObstacleLossAt(const ns3::Vector& a,

@@ -14,13 +14,13 @@
 
 #include <cstdint>
 #include <limits>
-#include <unordered_map>
 
 #include <ns3/mobility-model.h>
 #include <ns3/propagation-loss-model.h>
 #include <ns3/traced-callback.h>
 
 #include "core/environment.h"
+#include "netsim/channel/link-cache.h"
 
 namespace skyroad {
 
@@ -53,8 +53,9 @@ class ObstacleShadowingLossModel : public ns3::PropagationLossModel {
     return walls * beta + insideDistance * gamma;
   }
 
-  std::uint64_t CacheHits() const { return m_hits; }
-  std::uint64_t CacheMisses() const { return m_misses; }
+  std::uint64_t CacheHits() const { return m_cache.Hits(); }
+  std::uint64_t CacheMisses() const { return m_cache.Misses(); }
+  std::size_t CacheSize() const { return m_cache.Size(); }  ///< [links]
 
   /// Obstruction trace signature: (tx mobility, rx mobility, walls N, d_obs [m], L_obs [dB]).
   typedef void (*ObstructionTracedCallback)(ns3::Ptr<const ns3::MobilityModel>,
@@ -76,23 +77,12 @@ class ObstacleShadowingLossModel : public ns3::PropagationLossModel {
   Obstruction Lookup(const ns3::Vector& a, const ns3::Vector& b,
                      double budgetDb = std::numeric_limits<double>::infinity()) const;
 
-  /// Both ends quantized to the cache resolution, ordered (links are reciprocal).
-  struct Key {
-    std::int64_t q[6];
-    bool operator==(const Key& o) const;
-  };
-  struct KeyHash {
-    std::size_t operator()(const Key& k) const;
-  };
-
   Environment m_environment;
   double m_beta;             ///< [dB per wall]
   double m_gamma;            ///< [dB/m]
   double m_cacheResolution;  ///< [m]; 0 = off
   std::uint32_t m_cacheCapacity;
-  mutable std::unordered_map<Key, Obstruction, KeyHash> m_cache;
-  mutable std::uint64_t m_hits = 0;
-  mutable std::uint64_t m_misses = 0;
+  mutable LinkCache<Obstruction> m_cache;
   ns3::TracedCallback<ns3::Ptr<const ns3::MobilityModel>, ns3::Ptr<const ns3::MobilityModel>, int,
                       double, double>
       m_obstructionTrace;

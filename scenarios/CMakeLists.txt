@@ -45,6 +45,11 @@ target_compile_definitions(skyroad-scenarios PRIVATE
 
 add_executable(skyroad main.cc)
 target_link_libraries(skyroad PRIVATE skyroad-scenarios)
+if(SKYROAD_JEMALLOC)
+  # Kept even though no symbol of ours names it: its malloc replaces glibc's in every library.
+  target_link_libraries(skyroad PRIVATE -Wl,--push-state,--no-as-needed ${JEMALLOC_LIBRARY}
+                                        -Wl,--pop-state)
+endif()
 target_compile_options(skyroad PRIVATE ${SKYROAD_WARNINGS})
 target_compile_definitions(skyroad PRIVATE SKYROAD_SUMO_HOME="${SKYROAD_SUMO_HOME}")
 # build/skyroad, as the README says.

@@ -2,6 +2,10 @@
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+#include <dlfcn.h>
 
 namespace skyroad {
 
@@ -20,6 +24,17 @@ std::string GitCommit() {
 
 std::string Ns3Version() {
   return SKYROAD_NS3_VERSION;
+}
+
+std::string Allocator() {
+  // The object that defines the malloc this process calls: jemalloc only when it interposes.
+  Dl_info info{};
+  void* (*resolved)(std::size_t) = &std::malloc;
+  if (dladdr(reinterpret_cast<void*>(resolved), &info) != 0 && info.dli_fname != nullptr &&
+      std::strstr(info.dli_fname, "jemalloc") != nullptr) {
+    return "jemalloc";
+  }
+  return "glibc";
 }
 
 }  // namespace skyroad

@@ -113,8 +113,8 @@ class RsrpPrediction : public Scenario {
     const double enbHeight = p.Positive("enb-height");
 
     CoSimulation sim(p, Name());
-    const Environment env = LoadScenarioBuildings(sim.Settings().sumoConfig, sim.Settings().seed);
-    const Vec3 enb = NetworkCentre(sim.Settings().sumoConfig, enbHeight);
+    const Environment env = LoadScenarioBuildings(sim.Config(), sim.Settings().seed);
+    const Vec3 enb = NetworkCentre(sim.Config(), enbHeight);
     const ConnectivityMap map =
         BuildPredictionMap(env, lteParameters, enb, heights, cellSize, threads);
 

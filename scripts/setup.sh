@@ -5,7 +5,7 @@ packages=(
   build-essential cmake pkg-config ccache git
   sumo sumo-tools
   libns3-dev libgsl-dev libsqlite3-dev libxml2-dev libpython3.11-dev
-  libeigen3-dev libpugixml-dev nlohmann-json3-dev libboost-dev
+  libeigen3-dev libpugixml-dev nlohmann-json3-dev libboost-dev libjemalloc-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 python3-matplotlib python3-numpy python3-scipy
   python3-pandas

@@ -27,7 +27,7 @@ ns3::TypeId GeometricChannelConditionModel::GetTypeId() {
                         ns3::MakeDoubleAccessor(&GeometricChannelConditionModel::m_cacheResolution),
                         ns3::MakeDoubleChecker<double>(0.0))
           .AddAttribute("CacheCapacity", "Links kept in the cache before it is cleared [links]",
-                        ns3::UintegerValue(1 << 20),
+                        ns3::UintegerValue(kDefaultLinkCacheCapacity),
                         ns3::MakeUintegerAccessor(&GeometricChannelConditionModel::m_cacheCapacity),
                         ns3::MakeUintegerChecker<std::uint32_t>(1));
   return tid;
@@ -35,7 +35,7 @@ ns3::TypeId GeometricChannelConditionModel::GetTypeId() {
 
 GeometricChannelConditionModel::GeometricChannelConditionModel()
     : m_cacheResolution(kDefaultGeometryCacheM),
-      m_cacheCapacity(1 << 20),
+      m_cacheCapacity(kDefaultLinkCacheCapacity),
       m_los(ns3::CreateObject<ns3::ChannelCondition>(ns3::ChannelCondition::LOS,
                                                      ns3::ChannelCondition::O2O)),
       m_nlos(ns3::CreateObject<ns3::ChannelCondition>(ns3::ChannelCondition::NLOS,
@@ -43,21 +43,7 @@ GeometricChannelConditionModel::GeometricChannelConditionModel()
 
 void GeometricChannelConditionModel::SetEnvironment(Environment environment) {
   m_environment = std::move(environment);
-  m_cache.clear();
-}
-
-bool GeometricChannelConditionModel::Key::operator==(const Key& o) const {
-  return std::equal(q, q + 6, o.q);
-}
-
-std::size_t GeometricChannelConditionModel::KeyHash::operator()(const Key& k) const {
-  std::uint64_t h = 1469598103934665603ull;  // FNV-1a over the six cells
-  for (const std::int64_t v : k.q) {
-    h ^= static_cast<std::uint64_t>(v);
-    h *= 1099511628211ull;
-    h ^= h >> 29;
-  }
-  return static_cast<std::size_t>(h);
+  m_cache.Clear();
 }
 
 bool GeometricChannelConditionModel::Trace(const ns3::Vector& a, const ns3::Vector& b) const {
@@ -74,22 +60,9 @@ bool GeometricChannelConditionModel::Trace(const ns3::Vector& a, const ns3::Vect
 bool GeometricChannelConditionModel::IsLos(const ns3::Vector& a, const ns3::Vector& b) const {
   ++m_calls;
   if (m_cacheResolution <= 0.0) return Trace(a, b);
-  const double inv = 1.0 / m_cacheResolution;
-  std::int64_t qa[3] = {std::llround(a.x * inv), std::llround(a.y * inv), std::llround(a.z * inv)};
-  std::int64_t qb[3] = {std::llround(b.x * inv), std::llround(b.y * inv), std::llround(b.z * inv)};
-  if (std::lexicographical_compare(qb, qb + 3, qa, qa + 3)) std::swap(qa, qb);
-  Key key;
-  std::copy(qa, qa + 3, key.q);
-  std::copy(qb, qb + 3, key.q + 3);
-  const auto it = m_cache.find(key);
-  if (it != m_cache.end()) {
-    ++m_hits;
-    return it->second;
-  }
-  if (m_cache.size() >= m_cacheCapacity) m_cache.clear();
-  const bool los = Trace(a, b);
-  m_cache.emplace(key, los);
-  return los;
+  return m_cache.Get(
+      a, b, m_cacheResolution, m_cacheCapacity, [&] { return Trace(a, b); },
+      [](bool) { return true; });
 }
 
 ns3::Ptr<ns3::ChannelCondition> GeometricChannelConditionModel::GetChannelCondition(

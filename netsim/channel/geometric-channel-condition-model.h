@@ -6,17 +6,17 @@
 /// floors), LOS otherwise; both ends outdoors (O2O). The ThreeGpp* loss models of ns-3.37
 /// (TR 38.901, TR 37.885) and skyroad::AerialUmaLossModel consume it.
 ///
-/// Answers are cached per link: both ends quantized to CacheResolution [m] (0 = exact, no
-/// cache), ordered, so the cache is reciprocal and a moving pair re-traces only when an end
-/// changes cell. No random draws (AssignStreams uses no stream).
+/// Answers are cached per link (netsim/channel/link-cache.h): both ends quantized to
+/// CacheResolution [m] (0 = exact, no cache), at most CacheCapacity links. No random draws
+/// (AssignStreams uses no stream).
 
 #include <cstdint>
-#include <unordered_map>
 
 #include <ns3/channel-condition-model.h>
 
 #include "core/environment.h"
 #include "netsim/channel/geometry-cost.h"
+#include "netsim/channel/link-cache.h"
 
 namespace skyroad {
 
@@ -38,25 +38,18 @@ class GeometricChannelConditionModel : public ns3::ChannelConditionModel, public
 
   double GeometryWallSeconds() const override { return m_wallNs * 1e-9; }
   std::uint64_t GeometryCalls() const override { return m_calls; }
-  std::uint64_t CacheHits() const { return m_hits; }
+  std::uint64_t CacheHits() const { return m_cache.Hits(); }
+  std::size_t CacheSize() const { return m_cache.Size(); }  ///< [links]
 
  private:
-  struct Key {
-    std::int64_t q[6];
-    bool operator==(const Key& o) const;
-  };
-  struct KeyHash {
-    std::size_t operator()(const Key& k) const;
-  };
   bool Trace(const ns3::Vector& a, const ns3::Vector& b) const;
 
   Environment m_environment;
   double m_cacheResolution;  ///< [m]; 0 = off
   std::uint32_t m_cacheCapacity;
-  mutable std::unordered_map<Key, bool, KeyHash> m_cache;
+  mutable LinkCache<bool> m_cache;
   mutable std::int64_t m_wallNs = 0;
   mutable std::uint64_t m_calls = 0;
-  mutable std::uint64_t m_hits = 0;
   ns3::Ptr<ns3::ChannelCondition> m_los;
   ns3::Ptr<ns3::ChannelCondition> m_nlos;
 };

@@ -1,5 +1,5 @@
 skyroad_test(channel-test
-  SOURCES channel-model-test.cc
+  SOURCES channel-model-test.cc link-cache-test.cc
   LIBS skyroad-channel)
 if(SKYROAD_WITH_SUMO)
   skyroad_test(channel-scenarios-test

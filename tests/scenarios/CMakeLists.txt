@@ -4,6 +4,12 @@ skyroad_test(test-scenarios
           rsrp-prediction-test.cc
   LIBS skyroad-scenarios)
 add_dependencies(test-scenarios skyroad)
+# The allocator build/skyroad must report in run.json.
+if(SKYROAD_JEMALLOC)
+  target_compile_definitions(test-scenarios PRIVATE SKYROAD_EXPECTED_ALLOCATOR="jemalloc")
+else()
+  target_compile_definitions(test-scenarios PRIVATE SKYROAD_EXPECTED_ALLOCATOR="glibc")
+endif()
 if(SKYROAD_BUILD_BENCH)
   add_dependencies(test-scenarios bench-power-mission)  # the Fig. 8 script runs it
 endif()

@@ -113,6 +113,7 @@ TEST(V2vBroadcast, RunJsonRecordsTheRunAndTheSumoCommandLine) {
   EXPECT_EQ(run["parameters"]["cars"], "10");
   EXPECT_EQ(run["parameters"]["sim-time"], "3");
   EXPECT_EQ(run["ns3_version"], "3.37");
+  EXPECT_EQ(run["allocator"], SKYROAD_EXPECTED_ALLOCATOR);  // jemalloc really replaces malloc
   EXPECT_THAT(run["sumo_version"].get<std::string>(), HasSubstr("1.15"));
   EXPECT_FALSE(run["git_commit"].get<std::string>().empty());
   EXPECT_GT(run["wall_time_s"].get<double>(), 0.0);
