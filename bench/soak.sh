@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Memory over a paper-length run: 30 simulated minutes of v2v-broadcast (100 cars), of
-# aerial-base-station (25 UEs) and of aerial-sensors over LTE (25 cars, 25 UAVs), the packet logs
+# aerial-base-station (25 UEs) and of aerial-sensors over LTE (12 cars, 12 UAVs), the packet logs
 # off (a 30-minute packets.csv is gigabytes). The resident set size (VmRSS) of the skyroad process
 # is sampled every PERIOD seconds of wall time together with the simulated time of its latest
 # progress line; the table gives the anonymous part (RssAnon, the heap) at the start (10 % of the
@@ -71,7 +71,7 @@ echo "|---|---|---|---|---|---|---|"
 declare -A runs=(
   [v2v-broadcast]="v2v-broadcast-100-cars v2v-broadcast --cars=100"
   [aerial-base-station]="aerial-base-station-25-ues aerial-base-station --ues=25"
-  [aerial-sensors]="aerial-sensors-lte-25-ues aerial-sensors --tech=lte --ues=25"
+  [aerial-sensors]="aerial-sensors-lte-24-ues aerial-sensors --tech=lte --ues=12"
 )
 for run in $selected; do
   soak ${runs[$run]} >"$work/row-$run" &

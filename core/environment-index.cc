@@ -49,9 +49,40 @@ class GridIndex final : public SpatialIndex {
 
   void SegmentCandidates(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,
                          std::vector<std::size_t>& out) const override {
+    WalkCells(p0, p1, [&](std::size_t cell) {
+      out.insert(out.end(), m_items.begin() + m_start[cell], m_items.begin() + m_start[cell + 1]);
+      return true;
+    });
+  }
+
+  void VisitSegmentCandidates(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,
+                              const std::function<bool(std::size_t)>& visit) const override {
+    WalkCells(p0, p1, [&](std::size_t cell) {
+      for (std::size_t i = m_start[cell]; i < m_start[cell + 1]; ++i) {
+        if (!visit(m_items[i])) return false;
+      }
+      return true;
+    });
+  }
+
+  void BoxCandidates(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
+                     std::vector<std::size_t>& out) const override {
+    if (m_nx == 0 || hi.x() < lo.x() || hi.y() < lo.y()) return;
+    for (int j = ClampY(lo.y()); j <= ClampY(hi.y()); ++j) {
+      for (int i = ClampX(lo.x()); i <= ClampX(hi.x()); ++i) {
+        const std::size_t cell = static_cast<std::size_t>(j) * m_nx + i;
+        out.insert(out.end(), m_items.begin() + m_start[cell], m_items.begin() + m_start[cell + 1]);
+      }
+    }
+  }
+
+ private:
+  /// Calls `cellFn(cell)` for the cells segment p0-p1 may touch, column by column along its major
+  /// axis, until it returns false. In each column (row) it takes the cells that the segment's
+  /// extent there covers, widened by a margin: conservative, no ray-walking corner cases.
+  template <typename CellFn>
+  void WalkCells(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1, CellFn&& cellFn) const {
     if (m_nx == 0) return;
-    // Walk the cells along the major axis; in each column (row) take the cells that the segment's
-    // extent there covers, widened by a margin: conservative, no ray-walking corner cases.
     const bool alongX = std::abs(p1.x() - p0.x()) >= std::abs(p1.y() - p0.y());
     const int axis = alongX ? 0 : 1;
     const int other = 1 - axis;
@@ -73,23 +104,11 @@ class GridIndex final : public SpatialIndex {
       for (int r = r0; r <= r1; ++r) {
         const std::size_t cell = alongX ? static_cast<std::size_t>(r) * m_nx + c
                                         : static_cast<std::size_t>(c) * m_nx + r;
-        out.insert(out.end(), m_items.begin() + m_start[cell], m_items.begin() + m_start[cell + 1]);
+        if (!cellFn(cell)) return;
       }
     }
   }
 
-  void BoxCandidates(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
-                     std::vector<std::size_t>& out) const override {
-    if (m_nx == 0 || hi.x() < lo.x() || hi.y() < lo.y()) return;
-    for (int j = ClampY(lo.y()); j <= ClampY(hi.y()); ++j) {
-      for (int i = ClampX(lo.x()); i <= ClampX(hi.x()); ++i) {
-        const std::size_t cell = static_cast<std::size_t>(j) * m_nx + i;
-        out.insert(out.end(), m_items.begin() + m_start[cell], m_items.begin() + m_start[cell + 1]);
-      }
-    }
-  }
-
- private:
   int Clamp(double v, int axis) const {
     const int n = axis == 0 ? m_nx : m_ny;
     const double c = std::floor((v - m_lo[axis]) / m_cell);
@@ -146,6 +165,16 @@ class RtreeIndex final : public SpatialIndex {
 };
 
 }  // namespace
+
+void SpatialIndex::VisitSegmentCandidates(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,
+                                          const std::function<bool(std::size_t)>& visit) const {
+  thread_local std::vector<std::size_t> candidates;
+  candidates.clear();
+  SegmentCandidates(p0, p1, candidates);
+  for (const std::size_t k : candidates) {
+    if (!visit(k)) return;
+  }
+}
 
 std::unique_ptr<SpatialIndex> MakeSpatialIndex(IndexKind kind, const std::vector<Box2>& boxes) {
   if (kind == IndexKind::kRtree) return std::make_unique<RtreeIndex>(boxes);

@@ -5,6 +5,7 @@
 /// grid walked column by column along the segment, and a Boost.Geometry R*-tree.
 
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -30,6 +31,11 @@ class SpatialIndex {
   /// segment meets is listed, possibly more, possibly repeated).
   virtual void SegmentCandidates(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,
                                  std::vector<std::size_t>& out) const = 0;
+  /// Calls `visit` with the same candidates (possibly repeated, in no set order) until it returns
+  /// false: a trace that stops at its first wall stops the walk there too. The grid walks the
+  /// segment's cells in order; the default collects SegmentCandidates first.
+  virtual void VisitSegmentCandidates(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,
+                                      const std::function<bool(std::size_t)>& visit) const;
   /// Appends to `out` the indices of boxes meeting [lo, hi] (possibly repeated).
   virtual void BoxCandidates(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
                              std::vector<std::size_t>& out) const = 0;

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <unordered_map>
+#include <utility>
 
 #include "core/building-geometry.h"
 #include "core/environment-index.h"
@@ -121,20 +123,44 @@ LinkTrace Environment::TraceWithin(const Vec3& a, const Vec3& b, double betaDb, 
   if (!ClipSlab(a.z(), d.z(), s.minBase - kIndexMargin, s.maxRoof + kIndexMargin, t0, t1)) {
     return trace;
   }
-  thread_local std::vector<std::size_t> candidates;
-  candidates.clear();
+  // Candidates come in the index's walk order, a building possibly several times (once per cell
+  // it covers): a per-thread stamp tests each once, and the walk stops as soon as the obstacle
+  // term exceeds the budget. The hits are summed in building order at the end, so a full trace
+  // gives the same bits whatever the walk order.
+  thread_local std::vector<std::uint32_t> stamp;
+  thread_local std::uint32_t epoch = 0;
+  thread_local std::vector<std::pair<std::size_t, PrismHit>> hits;
+  if (stamp.size() < s.buildings.size()) stamp.resize(s.buildings.size(), 0);
+  if (++epoch == 0) {  // wrapped: forget every stamp
+    std::fill(stamp.begin(), stamp.end(), 0);
+    epoch = 1;
+  }
+  hits.clear();
+  int walls = 0;
+  double inside = 0.0;
   const Vec3 p0 = a + t0 * d, p1 = a + t1 * d;
-  s.index->SegmentCandidates(p0.head<2>(), p1.head<2>(), candidates);
-  std::sort(candidates.begin(), candidates.end());
-  candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
-  for (const std::size_t k : candidates) {
+  s.index->VisitSegmentCandidates(p0.head<2>(), p1.head<2>(), [&](std::size_t k) {
+    if (stamp[k] == epoch) return true;
+    stamp[k] = epoch;
     const Building& building = s.buildings[k];
-    if (!MeetsBox(s.boxes[k], building.base, building.roof, a, d)) continue;
-    Accumulate(building, k, a, b, trace);
-    if (trace.walls * betaDb + trace.insideDistance * gammaDbPerM > budgetDb) {
+    if (!MeetsBox(s.boxes[k], building.base, building.roof, a, d)) return true;
+    const PrismHit hit = TracePrism(building, a, b);
+    if (hit.walls == 0 && hit.length == 0.0) return true;
+    hits.emplace_back(k, hit);
+    walls += hit.walls;
+    inside += hit.length;
+    if (walls * betaDb + inside * gammaDbPerM > budgetDb) {
       trace.exceeded = true;
-      break;
+      return false;
     }
+    return true;
+  });
+  std::sort(hits.begin(), hits.end(),
+            [](const auto& x, const auto& y) { return x.first < y.first; });
+  for (const auto& [k, hit] : hits) {
+    trace.walls += hit.walls;
+    trace.insideDistance += hit.length;
+    trace.buildings.push_back(k);
   }
   return trace;
 }
