@@ -3,7 +3,6 @@
 #include <array>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 
 #include <dlfcn.h>
 
@@ -26,15 +25,15 @@ std::string Ns3Version() {
   return SKYROAD_NS3_VERSION;
 }
 
-std::string Allocator() {
-  // The object that defines the malloc this process calls: jemalloc only when it interposes.
+std::string MallocLibrary() {
+  // The object that defines the malloc this process calls (jemalloc interposes on glibc's).
   Dl_info info{};
   void* (*resolved)(std::size_t) = &std::malloc;
-  if (dladdr(reinterpret_cast<void*>(resolved), &info) != 0 && info.dli_fname != nullptr &&
-      std::strstr(info.dli_fname, "jemalloc") != nullptr) {
-    return "jemalloc";
+  if (dladdr(reinterpret_cast<void*>(resolved), &info) == 0 || info.dli_fname == nullptr) {
+    return "unknown";
   }
-  return "glibc";
+  const std::string path = info.dli_fname;
+  return path.substr(path.find_last_of('/') + 1);
 }
 
 }  // namespace skyroad

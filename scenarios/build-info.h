@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Versions for run.json: the source tree's git commit, ns-3's version, the allocator.
+/// Versions for run.json: the source tree's git commit, ns-3's version, the malloc library.
 
 #include <string>
 
@@ -10,8 +10,8 @@ namespace skyroad {
 std::string GitCommit();
 /// The ns-3 version the program was built against (from pkg-config).
 std::string Ns3Version();
-/// The malloc this process runs on: "jemalloc" when jemalloc's replaces glibc's (the skyroad
-/// program, CMake option SKYROAD_JEMALLOC), else "glibc".
-std::string Allocator();
+/// File name of the library whose malloc this process runs on: libjemalloc.so.2 for the skyroad
+/// program (CMake option SKYROAD_JEMALLOC), libc.so.6 without it, a sanitizer's runtime under it.
+std::string MallocLibrary();
 
 }  // namespace skyroad

@@ -34,7 +34,7 @@ CoSimulation::CoSimulation(const ParameterSet& parameters, const std::string& sc
   record["seed"] = m_settings.seed;
   record["git_commit"] = GitCommit();
   record["ns3_version"] = Ns3Version();
-  record["allocator"] = Allocator();
+  record["malloc_library"] = MallocLibrary();
   m_out.WriteRecord(false);
 
   ns3::RngSeedManager::SetSeed(static_cast<std::uint32_t>(m_settings.seed));

@@ -4,11 +4,11 @@ skyroad_test(test-scenarios
           rsrp-prediction-test.cc
   LIBS skyroad-scenarios)
 add_dependencies(test-scenarios skyroad)
-# The allocator build/skyroad must report in run.json.
+# Whether build/skyroad must report jemalloc's malloc in run.json.
 if(SKYROAD_JEMALLOC)
-  target_compile_definitions(test-scenarios PRIVATE SKYROAD_EXPECTED_ALLOCATOR="jemalloc")
+  target_compile_definitions(test-scenarios PRIVATE SKYROAD_EXPECT_JEMALLOC=1)
 else()
-  target_compile_definitions(test-scenarios PRIVATE SKYROAD_EXPECTED_ALLOCATOR="glibc")
+  target_compile_definitions(test-scenarios PRIVATE SKYROAD_EXPECT_JEMALLOC=0)
 endif()
 if(SKYROAD_BUILD_BENCH)
   add_dependencies(test-scenarios bench-power-mission)  # the Fig. 8 script runs it

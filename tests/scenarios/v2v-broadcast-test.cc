@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "scenarios/build-info.h"
 #include "tests/scenarios/command.h"
 
 namespace skyroad::test {
@@ -113,7 +114,10 @@ TEST(V2vBroadcast, RunJsonRecordsTheRunAndTheSumoCommandLine) {
   EXPECT_EQ(run["parameters"]["cars"], "10");
   EXPECT_EQ(run["parameters"]["sim-time"], "3");
   EXPECT_EQ(run["ns3_version"], "3.37");
-  EXPECT_EQ(run["allocator"], SKYROAD_EXPECTED_ALLOCATOR);  // jemalloc really replaces malloc
+  // jemalloc really replaces malloc when the build links it (and only then).
+  EXPECT_EQ(run["malloc_library"].get<std::string>().find("jemalloc") != std::string::npos,
+            SKYROAD_EXPECT_JEMALLOC == 1)
+      << run["malloc_library"];
   EXPECT_THAT(run["sumo_version"].get<std::string>(), HasSubstr("1.15"));
   EXPECT_FALSE(run["git_commit"].get<std::string>().empty());
   EXPECT_GT(run["wall_time_s"].get<double>(), 0.0);
@@ -151,3 +155,10 @@ TEST(V2vBroadcast, TraciProviderGivesTheSameRunAsLibsumo) {
 
 }  // namespace
 }  // namespace skyroad::test
+
+#ifndef __SANITIZE_ADDRESS__  // ASan brings its own malloc
+// This test program links no jemalloc: the malloc it names must be glibc's.
+TEST(BuildInfo, NamesGlibcMallocInAProgramWithoutJemalloc) {
+  EXPECT_EQ(skyroad::MallocLibrary(), "libc.so.6");
+}
+#endif
