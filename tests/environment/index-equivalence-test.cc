@@ -103,6 +103,39 @@ TEST(IndexEquivalence, GeneratedCity) {
   ExpectIndexedEqualsBruteForce(GenerateCity(p), 12);
 }
 
+// A trace with a budget (the culling's, and the LOS check's that stops at the first wall)
+// decides as the full trace does, whatever order the index walks the buildings in: exceeded
+// exactly when N beta + d_obs gamma of the whole link is above the budget, else the full answer.
+TEST(IndexEquivalence, BudgetedTraceDecidesAsTheFullTrace) {
+  CityParameters p;
+  p.columns = 40;
+  p.rows = 30;
+  for (const IndexKind kind : {IndexKind::kGrid, IndexKind::kRtree}) {
+    const Environment env(GenerateCity(p), kind);
+    long exceeded = 0, within = 0;
+    for (const auto& [a, b] : RandomLinks(env, 20000, 13)) {
+      const LinkTrace full = env.TraceBruteForce(a, b);
+      const double loss = full.walls * 9.0 + full.insideDistance * 0.4;
+      for (const double budget : {0.5, 20.0, 60.0}) {
+        const LinkTrace t = env.TraceWithin(a, b, 9.0, 0.4, budget);
+        ASSERT_EQ(t.exceeded, loss > budget) << a.transpose() << " -> " << b.transpose();
+        if (t.exceeded) {
+          ASSERT_GT(t.walls * 9.0 + t.insideDistance * 0.4, budget);
+          ASSERT_LE(t.walls, full.walls);
+          ++exceeded;
+        } else {
+          ASSERT_EQ(t.walls, full.walls);
+          ASSERT_EQ(t.insideDistance, full.insideDistance);
+          ASSERT_EQ(t.buildings, full.buildings);
+          ++within;
+        }
+      }
+    }
+    EXPECT_GT(exceeded, 5000);
+    EXPECT_GT(within, 5000);
+  }
+}
+
 TEST(IndexEquivalence, InsideDistanceMatchesDenseSampling) {
   CityParameters p;
   p.columns = 6;
