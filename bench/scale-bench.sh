@@ -7,8 +7,10 @@
 #     bench/make-big-grid.sh, the same demand for both binaries (all cars on the road from t = 0),
 #     marginal cost of SIM seconds (a run of SIM + 0.5 s minus one of 0.5 s), and the exponent
 #     of a least-squares fit cost ~ cars^k;
+#  2b. the same at constant density: maps whose area grows with the cars (about 22 per km^2);
 #  3. culling: PDR per distance bin with and without --culling on the same seeds.
-# usage: BASE=build-base/keep/skyroad bench/scale-bench.sh [REPEATS] [SIM]
+# usage: BASE=build-base/keep/skyroad bench/scale-bench.sh [REPEATS] [SIM]   SECTIONS="2b 3"
+#   runs a subset (default "1 2 2b 3")
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${BUILD:-$here/build}
@@ -16,6 +18,7 @@ base=${BASE:-$here/build-base/keep/skyroad}
 new=$build/skyroad
 repeats=${1:-3}
 sim=${2:-10}
+sections=${SECTIONS:-1 2 2b 3}
 work=${WORK:-$(mktemp -d)}
 mkdir -p "$work"
 median() { sort -n | awk '{a[NR]=$1} END {print (NR % 2) ? a[(NR+1)/2] : (a[NR/2] + a[NR/2+1]) / 2}'; }
@@ -26,6 +29,7 @@ cpu() {  # BINARY ARGS... : CPU seconds of the whole process
   awk '{print $1 + $2}' "$work/time"
 }
 
+if [[ " $sections " == *" 1 "* ]]; then
 echo "## 1. Idle pool nodes (v2v-broadcast, 100 cars, 20 s, staggered departures as before)"
 echo
 echo "| binary | pool 100 CPU [s] | pool 400 CPU [s] | ratio |"
@@ -45,40 +49,52 @@ for bin in base new; do
   echo "| $bin | $ma | $mb | $(awk "BEGIN {printf \"%.2f\", $mb / $ma}") |"
 done
 echo
+fi
 
 grid=$work/big-grid
 [ -f "$grid/grid.sumocfg" ] || "$here/bench/make-big-grid.sh" "$grid" >/dev/null
-echo "## 2. Growth with the cars (6 km x 3 km grid, marginal CPU of $sim simulated seconds)"
-echo
-echo "| cars | before CPU [s] | after CPU [s] | after, culling off [s] | before / after |"
-echo "|---|---|---|---|---|"
-: >"$work/growth"
-for n in 50 100 200 400; do
-  # One demand for both binaries: cars spread over the network at t = 0.
-  "$new" run v2v-broadcast --quiet --sumo-config="$grid/grid.sumocfg" --cars=$n --sim-time=0.1 \
-    --packet-log=false --out="$work/demand-$n" >/dev/null
-  cfg=$grid/grid-$n.sumocfg
-  sed -e "s|loops.rou.xml,cars.rou.xml|loops.rou.xml,$work/demand-$n/cars.rou.xml|" \
-    "$grid/grid.sumocfg" >"$cfg"
-  declare -A c=()
-  for ((r = 0; r < repeats; r++)); do
-    for v in before after off; do
-      exe=$new
-      extra=()
-      [ $v = before ] && exe=$base
-      [ $v = off ] && extra=(--culling=false)
-      long=$(cpu "$exe" --sumo-config="$cfg" --sim-time=$(awk "BEGIN {print $sim + 0.5}") "${extra[@]}" --out="$work/g")
-      short=$(cpu "$exe" --sumo-config="$cfg" --sim-time=0.5 "${extra[@]}" --out="$work/g")
-      c[$v]+="$(awk "BEGIN {print $long - $short}") "
+
+growth() {  # TITLE then N:GRID_DIR pairs: one table row per car count, then the fitted exponent
+  echo "## $1"
+  shift
+  echo
+  echo "| cars | map [km x km] | before CPU [s] | after CPU [s] | after, culling off [s] | before / after |"
+  echo "|---|---|---|---|---|---|"
+  : >"$work/growth"
+  local pair n g
+  for pair in "$@"; do
+    n=${pair%%:*}
+    g=${pair#*:}
+    # One demand for both binaries: cars spread over the network at t = 0.
+    "$new" run v2v-broadcast --quiet --sumo-config="$g/grid.sumocfg" --cars=$n --sim-time=0.1 \
+      --packet-log=false --out="$work/demand-$n-$(basename "$g")" >/dev/null
+    local cfg=$g/grid-$n.sumocfg
+    sed -e "s|loops.rou.xml,cars.rou.xml|loops.rou.xml,$work/demand-$n-$(basename "$g")/cars.rou.xml|" \
+      "$g/grid.sumocfg" >"$cfg"
+    local size
+    size=$(/usr/bin/python3 -c "import re,sys; b=re.search(r'convBoundary=\"([^\"]+)\"', open(sys.argv[1]).read()).group(1).split(','); print(f'{(float(b[2])-float(b[0]))/1000:.1f} x {(float(b[3])-float(b[1]))/1000:.2f}')" "$g/grid.net.xml")
+    declare -A c=()
+    for ((r = 0; r < repeats; r++)); do
+      for v in before after off; do
+        local exe=$new
+        local extra=()
+        [ $v = before ] && exe=$base
+        [ $v = off ] && extra=(--culling=false)
+        local long short
+        long=$(cpu "$exe" --sumo-config="$cfg" --sim-time=$(awk "BEGIN {print $sim + 0.5}") "${extra[@]}" --out="$work/g")
+        short=$(cpu "$exe" --sumo-config="$cfg" --sim-time=0.5 "${extra[@]}" --out="$work/g")
+        c[$v]+="$(awk "BEGIN {print $long - $short}") "
+      done
     done
+    local before after off
+    before=$(echo ${c[before]} | tr ' ' '\n' | median)
+    after=$(echo ${c[after]} | tr ' ' '\n' | median)
+    off=$(echo ${c[off]} | tr ' ' '\n' | median)
+    unset c
+    echo "$n $before $after $off" >>"$work/growth"
+    echo "| $n | $size | $before | $after | $off | $(awk "BEGIN {printf \"%.2f\", $before / $after}") |"
   done
-  before=$(echo ${c[before]} | tr ' ' '\n' | median)
-  after=$(echo ${c[after]} | tr ' ' '\n' | median)
-  off=$(echo ${c[off]} | tr ' ' '\n' | median)
-  echo "$n $before $after $off" >>"$work/growth"
-  echo "| $n | $before | $after | $off | $(awk "BEGIN {printf \"%.2f\", $before / $after}") |"
-done
-/usr/bin/python3 - "$work/growth" <<'PY'
+  /usr/bin/python3 - "$work/growth" <<'PY'
 import math, sys
 rows = [list(map(float, l.split())) for l in open(sys.argv[1])]
 def slope(col):
@@ -88,7 +104,28 @@ def slope(col):
 print(f"\nGrowth exponent k (cost ~ cars^k): before {slope(1):.2f}, after {slope(2):.2f}, "
       f"after with culling off {slope(3):.2f}\n")
 PY
+}
 
+if [[ " $sections " == *" 2 "* ]]; then
+  growth "2. Growth with the cars on one map (6 km x 3 km grid, marginal CPU of $sim simulated seconds)" \
+    50:"$grid" 100:"$grid" 200:"$grid" 400:"$grid"
+fi
+
+if [[ " $sections " == *" 2b "* ]]; then
+  # The same density of cars (about 22 per km^2) on maps that grow with them: the receivers in
+  # range of a car stay about the same, so a cost that follows the cars in range grows linearly.
+  pairs=()
+  for spec in 50:15:8 100:21:11 200:29:15 400:41:21; do
+    IFS=: read -r n nx ny <<<"$spec"
+    g=$work/grid-${nx}x${ny}
+    [ -f "$g/grid.sumocfg" ] || "$here/bench/make-big-grid.sh" "$g" "$nx" "$ny" >/dev/null
+    pairs+=("$n:$g")
+  done
+  growth "2b. Growth with the cars at constant density (map area grows with the cars, marginal CPU of $sim simulated seconds)" \
+    "${pairs[@]}"
+fi
+
+[[ " $sections " == *" 3 "* ]] || exit 0
 echo "## 3. Culling leaves the PDR by distance unchanged (200 cars, 20 s, big grid, seeds 1-2)"
 echo
 for seed in 1 2; do

@@ -33,7 +33,7 @@ void DeclareChannelParameters(ParameterSet& p, const std::string& defaultPreset)
   p.Declare({"gamma", Format(kDefaultGammaDbPerM), "dB/m",
              "obstacle term: loss per metre inside buildings (Sommer et al. 2011)"});
   p.Declare({"shadowing-cache", Format(kDefaultGeometryCacheM), "m",
-             "grid of the geometry caches (3gpp LOS condition, LTE obstacle term); 0 = exact"});
+             "grid of the cellular geometry caches (3gpp LOS condition, LTE obstacle term); 0 = exact"});
 }
 
 std::string ChannelName(const ParameterSet& p) {

@@ -32,7 +32,13 @@ ChannelLoss ThreeGppChannel::MakeLoss(LinkKind kind, double frequencyHz,
     throw Error(s.str());
   }
   auto condition = ns3::CreateObject<GeometricChannelConditionModel>();
-  condition->SetAttribute("CacheResolution", ns3::DoubleValue(options.cacheResolutionM));
+  // A cellular link is asked every subframe between two position updates, so a cached answer
+  // pays. A vehicular pair is asked once per frame while both ends move (hits only for the
+  // reverse direction): there the exact trace, which stops at the first wall, costs less than the
+  // cache (v2v-broadcast, 400 cars: 13.3 instead of 15.4 s CPU), as in the other presets.
+  condition->SetAttribute(
+      "CacheResolution",
+      ns3::DoubleValue(kind == LinkKind::kCellular ? options.cacheResolutionM : 0.0));
   if (options.buildings) condition->SetEnvironment(*options.buildings);
   const bool logNormal = options.shadowing && options.randomTerms;
 

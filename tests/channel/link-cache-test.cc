@@ -13,7 +13,9 @@
 namespace skyroad {
 namespace {
 
-ns3::Vector At(double x, double y, double z) { return ns3::Vector(x, y, z); }
+ns3::Vector At(double x, double y, double z) {
+  return ns3::Vector(x, y, z);
+}
 
 TEST(LinkCache, KeyIsReciprocalAndQuantizedToTheGrid) {
   const auto ab = QuantizedLinkKey::Of(At(1.2, -3.6, 1.5), At(40.4, 7.0, 30.0), 1.0);
