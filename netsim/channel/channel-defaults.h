@@ -16,8 +16,9 @@ constexpr double kDefaultGeometryCacheM = 1.0;
 /// Links the obstacle and LOS caches hold before they start again from empty. A moving end
 /// leaves its 1 m cell within a few steps, so almost every hit comes from links seen moments ago
 /// (the same positions queried for every subframe of a step); old entries are dead weight. At
-/// about 90 bytes a link this bounds each cache near 6 MB: with 1 << 20, aerial-base-station's
-/// heap grew by about 40 kB per simulated second for the first hours of a run.
+/// about 100 bytes a link (heap profile) this bounds each cache near 6.5 MB: with 1 << 20,
+/// aerial-base-station's heap grew by about 40 kB per simulated second for the first hours of a
+/// run.
 constexpr unsigned kDefaultLinkCacheCapacity = 1u << 16;
 /// The preset scenarios use unless --channel says otherwise.
 constexpr const char* kDefaultChannelPreset = "3gpp";
