@@ -32,8 +32,9 @@ void DeclareChannelParameters(ParameterSet& p, const std::string& defaultPreset)
       {"beta", Format(kDefaultBetaDb), "dB", "obstacle term: loss per wall (Sommer et al. 2011)"});
   p.Declare({"gamma", Format(kDefaultGammaDbPerM), "dB/m",
              "obstacle term: loss per metre inside buildings (Sommer et al. 2011)"});
-  p.Declare({"shadowing-cache", Format(kDefaultGeometryCacheM), "m",
-             "grid of the cellular geometry caches (3gpp LOS condition, LTE obstacle term); 0 = exact"});
+  p.Declare(
+      {"shadowing-cache", Format(kDefaultGeometryCacheM), "m",
+       "grid of the cellular geometry caches (3gpp LOS condition, LTE obstacle term); 0 = exact"});
 }
 
 std::string ChannelName(const ParameterSet& p) {
