@@ -51,8 +51,23 @@ done
 echo
 fi
 
-grid=$work/big-grid
-[ -f "$grid/grid.sumocfg" ] || "$here/bench/make-big-grid.sh" "$grid" >/dev/null
+grid=$work/grid-41x21  # 6 km x 3 km
+map() {  # NX NY: the folder of a generated grid (made once)
+  local g=$work/grid-$1x$2
+  [ -f "$g/grid.sumocfg" ] || "$here/bench/make-big-grid.sh" "$g" "$1" "$2" >/dev/null
+  echo "$g"
+}
+demand() {  # N GRID_DIR: a .sumocfg with N cars spread over the network at t = 0 (made once), so
+  # that both binaries get one demand
+  local cfg=$2/grid-$1.sumocfg
+  if [ ! -f "$cfg" ]; then
+    local out=$work/demand-$1-$(basename "$2")
+    "$new" run v2v-broadcast --quiet --sumo-config="$2/grid.sumocfg" --cars="$1" --sim-time=0.1 \
+      --packet-log=false --out="$out" >/dev/null
+    sed -e "s|loops.rou.xml,cars.rou.xml|loops.rou.xml,$out/cars.rou.xml|" "$2/grid.sumocfg" >"$cfg"
+  fi
+  echo "$cfg"
+}
 
 growth() {  # TITLE then N:GRID_DIR pairs: one table row per car count, then the fitted exponent
   echo "## $1"
@@ -65,12 +80,8 @@ growth() {  # TITLE then N:GRID_DIR pairs: one table row per car count, then the
   for pair in "$@"; do
     n=${pair%%:*}
     g=${pair#*:}
-    # One demand for both binaries: cars spread over the network at t = 0.
-    "$new" run v2v-broadcast --quiet --sumo-config="$g/grid.sumocfg" --cars=$n --sim-time=0.1 \
-      --packet-log=false --out="$work/demand-$n-$(basename "$g")" >/dev/null
-    local cfg=$g/grid-$n.sumocfg
-    sed -e "s|loops.rou.xml,cars.rou.xml|loops.rou.xml,$work/demand-$n-$(basename "$g")/cars.rou.xml|" \
-      "$g/grid.sumocfg" >"$cfg"
+    local cfg
+    cfg=$(demand "$n" "$g")
     local size
     size=$(/usr/bin/python3 -c "import re,sys; b=re.search(r'convBoundary=\"([^\"]+)\"', open(sys.argv[1]).read()).group(1).split(','); print(f'{(float(b[2])-float(b[0]))/1000:.1f} x {(float(b[3])-float(b[1]))/1000:.2f}')" "$g/grid.net.xml")
     declare -A c=()
@@ -107,6 +118,7 @@ PY
 }
 
 if [[ " $sections " == *" 2 "* ]]; then
+  map 41 21 >/dev/null
   growth "2. Growth with the cars on one map (6 km x 3 km grid, marginal CPU of $sim simulated seconds)" \
     50:"$grid" 100:"$grid" 200:"$grid" 400:"$grid"
 fi
@@ -117,9 +129,7 @@ if [[ " $sections " == *" 2b "* ]]; then
   pairs=()
   for spec in 50:15:8 100:21:11 200:29:15 400:41:21; do
     IFS=: read -r n nx ny <<<"$spec"
-    g=$work/grid-${nx}x${ny}
-    [ -f "$g/grid.sumocfg" ] || "$here/bench/make-big-grid.sh" "$g" "$nx" "$ny" >/dev/null
-    pairs+=("$n:$g")
+    pairs+=("$n:$(map "$nx" "$ny")")
   done
   growth "2b. Growth with the cars at constant density (map area grows with the cars, marginal CPU of $sim simulated seconds)" \
     "${pairs[@]}"
@@ -128,9 +138,11 @@ fi
 [[ " $sections " == *" 3 "* ]] || exit 0
 echo "## 3. Culling leaves the PDR by distance unchanged (200 cars, 20 s, big grid, seeds 1-2)"
 echo
+map 41 21 >/dev/null
+cull_config=$(demand 200 "$grid")
 for seed in 1 2; do
   for v in on off; do
-    "$new" run v2v-broadcast --quiet --sumo-config="$grid/grid-200.sumocfg" --sim-time=20 \
+    "$new" run v2v-broadcast --quiet --sumo-config="$cull_config" --sim-time=20 \
       --packet-log=false --seed=$seed --culling=$([ $v = on ] && echo true || echo false) \
       --out="$work/cull-$v-$seed" >/dev/null
   done

@@ -47,14 +47,6 @@ class GridIndex final : public SpatialIndex {
     }
   }
 
-  void SegmentCandidates(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,
-                         std::vector<std::size_t>& out) const override {
-    WalkCells(p0, p1, [&](std::size_t cell) {
-      out.insert(out.end(), m_items.begin() + m_start[cell], m_items.begin() + m_start[cell + 1]);
-      return true;
-    });
-  }
-
   void VisitSegmentCandidates(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,
                               const std::function<bool(std::size_t)>& visit) const override {
     WalkCells(p0, p1, [&](std::size_t cell) {
@@ -143,11 +135,11 @@ class RtreeIndex final : public SpatialIndex {
     m_tree = Tree(values.begin(), values.end());  // packing (bulk) construction
   }
 
-  void SegmentCandidates(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,
-                         std::vector<std::size_t>& out) const override {
+  void VisitSegmentCandidates(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,
+                              const std::function<bool(std::size_t)>& visit) const override {
     const Segment s(Point(p0.x(), p0.y()), Point(p1.x(), p1.y()));
     for (auto it = m_tree.qbegin(bgi::intersects(s)); it != m_tree.qend(); ++it) {
-      out.push_back(it->second);
+      if (!visit(it->second)) return;
     }
   }
 
@@ -165,16 +157,6 @@ class RtreeIndex final : public SpatialIndex {
 };
 
 }  // namespace
-
-void SpatialIndex::VisitSegmentCandidates(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,
-                                          const std::function<bool(std::size_t)>& visit) const {
-  thread_local std::vector<std::size_t> candidates;
-  candidates.clear();
-  SegmentCandidates(p0, p1, candidates);
-  for (const std::size_t k : candidates) {
-    if (!visit(k)) return;
-  }
-}
 
 std::unique_ptr<SpatialIndex> MakeSpatialIndex(IndexKind kind, const std::vector<Box2>& boxes) {
   if (kind == IndexKind::kRtree) return std::make_unique<RtreeIndex>(boxes);

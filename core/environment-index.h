@@ -27,15 +27,12 @@ enum class IndexKind {
 class SpatialIndex {
  public:
   virtual ~SpatialIndex() = default;
-  /// Appends to `out` the indices of boxes that may meet segment p0-p1 (a superset: every box the
-  /// segment meets is listed, possibly more, possibly repeated).
-  virtual void SegmentCandidates(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,
-                                 std::vector<std::size_t>& out) const = 0;
-  /// Calls `visit` with the same candidates (possibly repeated, in no set order) until it returns
-  /// false: a trace that stops at its first wall stops the walk there too. The grid walks the
-  /// segment's cells in order; the default collects SegmentCandidates first.
+  /// Calls `visit` with the indices of boxes that may meet segment p0-p1 (a superset: every box
+  /// the segment meets, possibly more, possibly repeated, in no set order) until it returns false:
+  /// a trace that stops at its first wall stops the walk there too. The grid walks the segment's
+  /// cells in order.
   virtual void VisitSegmentCandidates(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,
-                                      const std::function<bool(std::size_t)>& visit) const;
+                                      const std::function<bool(std::size_t)>& visit) const = 0;
   /// Appends to `out` the indices of boxes meeting [lo, hi] (possibly repeated).
   virtual void BoxCandidates(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi,
                              std::vector<std::size_t>& out) const = 0;

@@ -53,10 +53,11 @@ bool MeetsBox(const Box2& box, double base, double roof, const Vec3& a, const Ve
          ClipSlab(a.y(), d.y(), box.lo.y(), box.hi.y(), t0, t1);
 }
 
-void Accumulate(const Building& building, std::size_t k, const Vec3& a, const Vec3& b,
-                LinkTrace& trace) {
-  const PrismHit hit = TracePrism(building, a, b);
-  if (hit.walls == 0 && hit.length == 0.0) return;
+bool Misses(const PrismHit& hit) {
+  return hit.walls == 0 && hit.length == 0.0;
+}
+
+void AddHit(std::size_t k, const PrismHit& hit, LinkTrace& trace) {
   trace.walls += hit.walls;
   trace.insideDistance += hit.length;
   trace.buildings.push_back(k);
@@ -145,7 +146,7 @@ LinkTrace Environment::TraceWithin(const Vec3& a, const Vec3& b, double betaDb, 
     const Building& building = s.buildings[k];
     if (!MeetsBox(s.boxes[k], building.base, building.roof, a, d)) return true;
     const PrismHit hit = TracePrism(building, a, b);
-    if (hit.walls == 0 && hit.length == 0.0) return true;
+    if (Misses(hit)) return true;
     hits.emplace_back(k, hit);
     walls += hit.walls;
     inside += hit.length;
@@ -157,11 +158,7 @@ LinkTrace Environment::TraceWithin(const Vec3& a, const Vec3& b, double betaDb, 
   });
   std::sort(hits.begin(), hits.end(),
             [](const auto& x, const auto& y) { return x.first < y.first; });
-  for (const auto& [k, hit] : hits) {
-    trace.walls += hit.walls;
-    trace.insideDistance += hit.length;
-    trace.buildings.push_back(k);
-  }
+  for (const auto& [k, hit] : hits) AddHit(k, hit, trace);
   return trace;
 }
 
@@ -172,7 +169,8 @@ LinkTrace Environment::TraceBruteForce(const Vec3& a, const Vec3& b) const {
   for (std::size_t k = 0; k < m_impl->buildings.size(); ++k) {
     const Building& building = m_impl->buildings[k];
     if (!MeetsBox(m_impl->boxes[k], building.base, building.roof, a, d)) continue;
-    Accumulate(building, k, a, b, trace);
+    const PrismHit hit = TracePrism(building, a, b);
+    if (!Misses(hit)) AddHit(k, hit, trace);
   }
   return trace;
 }

@@ -71,7 +71,6 @@ ObstacleShadowingLossModel::Obstruction ObstacleShadowingLossModel::Lookup(const
                                                   m_gamma, budgetDb);
     return Obstruction{t.walls, t.insideDistance, t.exceeded};
   };
-  if (m_cacheResolution <= 0.0) return trace();
   return m_cache.Get(a, b, m_cacheResolution, m_cacheCapacity, trace,
                      [](const Obstruction& o) { return !o.exceeded; });
 }

@@ -59,7 +59,6 @@ bool GeometricChannelConditionModel::Trace(const ns3::Vector& a, const ns3::Vect
 
 bool GeometricChannelConditionModel::IsLos(const ns3::Vector& a, const ns3::Vector& b) const {
   ++m_calls;
-  if (m_cacheResolution <= 0.0) return Trace(a, b);
   return m_cache.Get(
       a, b, m_cacheResolution, m_cacheCapacity, [&] { return Trace(a, b); },
       [](bool) { return true; });

@@ -52,10 +52,11 @@ template <typename Value>
 class LinkCache {
  public:
   /// The answer for link (a, b): from the cache, or `compute()`, kept only when `keep(answer)`.
-  /// `resolution` [m] > 0 (callers trace directly when their cache is off).
+  /// `resolution` [m] <= 0 turns the cache off: every call computes (and counts neither way).
   template <typename Compute, typename Keep>
   Value Get(const ns3::Vector& a, const ns3::Vector& b, double resolution, std::size_t capacity,
             Compute compute, Keep keep) {
+    if (resolution <= 0.0) return compute();
     const QuantizedLinkKey key = QuantizedLinkKey::Of(a, b, resolution);
     const auto it = m_links.find(key);
     if (it != m_links.end()) {
