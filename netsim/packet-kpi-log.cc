@@ -83,6 +83,12 @@ void PacketKpiLog::OnReceive(std::uint32_t id, std::uint32_t receiverNode, doubl
     ++m_duplicates;
     return;
   }
+  // FinalizeBefore runs once per step, so a packet can still be pending a little after its
+  // deadline: the deadline, not the step, decides (lost, counted late).
+  if (time - p.sendTime > m_parameters.finalizeAfter) {
+    ++m_late;
+    return;
+  }
   p.receiveTime = time;
   auto cell = m_cellOf.find(receiverNode);
   const char* direction = "downlink";

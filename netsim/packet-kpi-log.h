@@ -45,8 +45,9 @@ class PacketKpiLog {
   /// A packet of `bytes` leaves `senderNode` for `receiverNode` at `time` [s]; returns its id.
   std::uint32_t OnSend(std::uint32_t senderNode, std::uint32_t receiverNode, std::uint32_t bytes,
                        double time);
-  /// Packet `id` reached `receiverNode` at `time` [s]. Duplicates, unknown ids and packets already
-  /// declared lost are counted, not recorded.
+  /// Packet `id` reached `receiverNode` at `time` [s]. Duplicates, unknown ids, packets already
+  /// declared lost and receptions more than `finalizeAfter` after sending are counted, not
+  /// recorded.
   void OnReceive(std::uint32_t id, std::uint32_t receiverNode, double time);
   /// The radio lost packet `id` at `receiverNode` for `cause` (a short snake_case word). A later
   /// report replaces an earlier one; ignored for unknown ids, other receivers and received packets.

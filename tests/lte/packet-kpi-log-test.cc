@@ -52,5 +52,23 @@ TEST(PacketKpiLog, RecordsDelaysLossesAndPerUeKpis) {
             "2,1.000000,uav,car,100,1,1.030000,0.030000,0.00,0.00,40.00,30.00,0.00,0.00,50.00\n");
 }
 
+// The deadline decides, not when FinalizeBefore last ran: a reception 1.05 s after sending with
+// finalizeAfter 1 s is late even though the packet was still pending (the next step's
+// FinalizeBefore had not come yet).
+TEST(PacketKpiLog, AReceptionAfterTheDeadlineIsLateEvenWhileStillPending) {
+  auto name = [](std::uint32_t n) { return n == 1 ? std::string("uav") : "car"; };
+  auto position = [](std::uint32_t, std::uint32_t, Vec3&) { return false; };
+  PacketKpiLog log("", "", PacketKpiParameters{1.0}, name, position);
+  log.OnSend(1, 2, 100, 0.0);
+  log.OnSend(1, 2, 100, 0.1);
+  log.FinalizeBefore(0.95);   // a step: nothing is due yet
+  log.OnReceive(0, 2, 1.05);  // 1.05 s after sending: past the deadline
+  log.OnReceive(1, 2, 1.05);  // 0.95 s after sending: in time
+  log.FinalizeAll();
+  EXPECT_EQ(log.Received(), 1u);
+  EXPECT_NEAR(log.MeanDelay(), 0.95, 1e-12);
+  EXPECT_EQ(log.Summary()["late_receptions"], 1);
+}
+
 }  // namespace
 }  // namespace skyroad
