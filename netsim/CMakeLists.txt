@@ -5,6 +5,7 @@ add_library(skyroad-netsim STATIC
   idle-radio-parking.cc
   mean-power-culling-loss-model.cc
   node-pool.cc
+  pruned-wifi-channel.cc
   ns3-scheduler.cc
   rssi-tracker.cc
   vehicle-application.cc

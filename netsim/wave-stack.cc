@@ -16,6 +16,7 @@
 
 #include "core/error.h"
 #include "netsim/channel/channel-registry.h"
+#include "netsim/pruned-wifi-channel.h"
 
 namespace skyroad {
 
@@ -33,11 +34,18 @@ ns3::NetDeviceContainer InstallWave(const ns3::NodeContainer& nodes,
     throw Error("--tx-power: " + std::to_string(parameters.txPowerDbm) +
                 " dBm is outside (-50, 50)");
   }
-  auto channel = ns3::CreateObject<ns3::YansWifiChannel>();
+  ns3::Ptr<ns3::YansWifiChannel> channel;
+  if (parameters.prunedChannel) {
+    channel = ns3::CreateObject<PrunedYansWifiChannel>();
+  } else {
+    channel = ns3::CreateObject<ns3::YansWifiChannel>();
+  }
   channel->SetPropagationLossModel(loss);
   channel->SetPropagationDelayModel(ns3::CreateObject<ns3::ConstantSpeedPropagationDelayModel>());
 
-  ns3::YansWifiPhyHelper phy;
+  PrunedYansWifiPhyHelper pruned;
+  ns3::YansWifiPhyHelper plain;
+  ns3::YansWifiPhyHelper& phy = parameters.prunedChannel ? pruned : plain;
   phy.SetChannel(channel);
   phy.Set("TxPowerStart", ns3::DoubleValue(parameters.txPowerDbm));
   phy.Set("TxPowerEnd", ns3::DoubleValue(parameters.txPowerDbm));

@@ -21,6 +21,9 @@ struct WaveParameters {
   double frequencyHz = 5.9e9;                     ///< [Hz] carrier (channel 178)
   std::string channel = kDefaultChannelPreset;    ///< channel preset name (--channel)
   ChannelOptions channelOptions;                  ///< its options, with the buildings (not owned)
+  /// Schedule only the receptions a PHY processes (PrunedYansWifiChannel, byte-identical results);
+  /// false: ns-3's YansWifiChannel, which schedules one at every PHY for every frame.
+  bool prunedChannel = true;
 };
 
 /// The vehicular loss chain of the preset `parameters.channel` at the carrier (Error naming

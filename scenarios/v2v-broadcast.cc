@@ -53,6 +53,9 @@ class V2vBroadcast : public Scenario {
                "skip receivers whose mean received power is below the PHY's drop level minus "
                "--cull-margin (no building trace, no fading draw)"});
     p.Declare({"cull-margin", "20", "dB", "fading allowance of --culling"});
+    p.Declare({"pruned-channel", "true", "",
+               "schedule only the receptions the PHY processes (same results to the byte; false: "
+               "ns-3's YansWifiChannel, one reception event per PHY and frame)"});
     p.Declare({"park-idle-radios", "true", "",
                "tune the radios of idle pool nodes off the channel (they then take no fading "
                "draws: statistically the same results, other bytes)"});
@@ -65,6 +68,7 @@ class V2vBroadcast : public Scenario {
     wave.txPowerDbm = p.Double("tx-power");
     wave.dataMode = p.String("data-mode");
     wave.channel = ChannelName(p);
+    wave.prunedChannel = p.Flag("pruned-channel");
     BroadcastLogParameters logParameters{p.Positive("max-range"), p.Positive("bin-width"), 1.0};
 
     CoSimulation sim(p, Name());

@@ -54,6 +54,20 @@ TEST(V2vBroadcast, SameSeedSameBytesOtherSeedDiffers) {
   EXPECT_NE(a, c);
 }
 
+TEST(V2vBroadcast, PrunedChannelGivesTheBytesOfNs3sYansWifiChannel) {
+  // The default channel (3gpp, buildings) with culling: most pairs are below the drop level.
+  const std::string dir = FreshDir();
+  for (const char* pruned : {"true", "false"}) {
+    const CommandResult r = RunV2v(dir + "/" + pruned, {"--sim-time=5", "--cars=40", "--seed=2",
+                                                        std::string("--pruned-channel=") + pruned});
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+  }
+  const std::string packets = ReadFile(dir + "/true/packets.csv");
+  EXPECT_GT(Lines(packets).size(), 1000u);
+  EXPECT_EQ(packets, ReadFile(dir + "/false/packets.csv"));
+  EXPECT_EQ(ReadFile(dir + "/true/pdr.csv"), ReadFile(dir + "/false/pdr.csv"));
+}
+
 TEST(V2vBroadcast, PdrFallsWithDistance) {
   // The distance-only channel (the paper preset's ThreeLogDistance and Nakagami fading, no
   // buildings).
