@@ -18,17 +18,38 @@ ThrustTorques RotorForces(const RotorSpeeds& w, const QuadcopterParams& p) {
   return out;
 }
 
+namespace {
+// The largest k in [0, 1] with lo <= base[i] + k d[i] <= hi for every rotor (base within it).
+double FittingScale(const double base[4], const double d[4], double lo, double hi) {
+  double k = 1.0;
+  for (int i = 0; i < 4; ++i) {
+    if (base[i] + d[i] > hi) k = std::min(k, (hi - base[i]) / d[i]);
+    if (base[i] + d[i] < lo) k = std::min(k, (lo - base[i]) / d[i]);
+  }
+  return std::max(0.0, k);
+}
+}  // namespace
+
 RotorSpeeds RotorSpeedsFor(const ThrustTorques& c, const QuadcopterParams& p) {
+  const double wMax = p.MaxRotorSpeed();
+  const double maxSq = wMax * wMax;
   const double s = c.thrust / p.liftConstant;
   const double a = c.torques.x() / (p.armLength * p.liftConstant);
   const double b = c.torques.y() / (p.armLength * p.liftConstant);
   const double y = c.torques.z() / p.dragConstant;
-  const double sq[4] = {s / 4 + y / 4 - b / 2, s / 4 - y / 4 - a / 2, s / 4 + y / 4 + b / 2,
-                        s / 4 - y / 4 + a / 2};
-  const double wMax = p.MaxRotorSpeed();
-  const double maxSq = wMax * wMax;
+  // w_i^2 = collective + roll/pitch part + yaw part. Where the rotors cannot give all of it, the
+  // yaw part is given up first, then the roll/pitch part as a whole (its direction kept), and the
+  // collective thrust, which holds the altitude, is kept.
+  const double collective = std::clamp(s / 4, 0.0, maxSq);
+  const double base[4] = {collective, collective, collective, collective};
+  const double rollPitch[4] = {-b / 2, -a / 2, b / 2, a / 2};
+  const double kRollPitch = FittingScale(base, rollPitch, 0.0, maxSq);
+  double tilted[4];
+  for (int i = 0; i < 4; ++i) tilted[i] = collective + kRollPitch * rollPitch[i];
+  const double yaw[4] = {y / 4, -y / 4, y / 4, -y / 4};
+  const double kYaw = FittingScale(tilted, yaw, 0.0, maxSq);
   RotorSpeeds w;
-  for (int i = 0; i < 4; ++i) w[i] = std::sqrt(std::clamp(sq[i], 0.0, maxSq));
+  for (int i = 0; i < 4; ++i) w[i] = std::sqrt(std::clamp(tilted[i] + kYaw * yaw[i], 0.0, maxSq));
   return w;
 }
 

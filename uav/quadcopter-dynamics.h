@@ -50,8 +50,12 @@ struct ThrustTorques {
 /// Thrust and torques produced by rotor speeds (the rotor equations above).
 ThrustTorques RotorForces(const RotorSpeeds& w, const QuadcopterParams& p);
 
-/// Rotor speeds producing `command` by inverting the rotor equations; each w_i^2 is clamped to
-/// [0, MaxRotorSpeed()^2], so the achieved forces may differ when the command is infeasible.
+/// Rotor speeds producing `command` by inverting the rotor equations, with each w_i^2 within
+/// [0, MaxRotorSpeed()^2]. An infeasible command is desaturated as multirotor mixers do (PX4's
+/// MultirotorMixer, for one): the thrust is kept (clamped to what four rotors give), the yaw torque
+/// is reduced first, then the roll and pitch torques together by one factor. Clamping each rotor
+/// on its own instead lets a large attitude correction eat the collective thrust: a UAV chasing its
+/// car sank at 4.8 m/s against a 3 m/s descent limit.
 RotorSpeeds RotorSpeedsFor(const ThrustTorques& command, const QuadcopterParams& p);
 
 /// Body z axis in the world frame, R(eta) e3.

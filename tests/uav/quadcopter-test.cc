@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
@@ -61,6 +62,37 @@ TEST(Quadcopter, RotorMixingRoundTrip) {
   const ThrustTorques back = RotorForces(RotorSpeedsFor(c, p), p);
   EXPECT_NEAR(back.thrust, c.thrust, 1e-9);
   EXPECT_LT((back.torques - c.torques).norm(), 1e-9);
+}
+
+TEST(Quadcopter, InfeasibleTorquesKeepTheThrustAndTheirDirection) {
+  QuadcopterParams p;
+  const double wMax = p.MaxRotorSpeed();
+  ThrustTorques c;
+  c.thrust = p.mass * p.gravity;     // hover
+  c.torques = Vec3(2.0, -1.2, 0.0);  // 4x what the rotors give at hover thrust (l k w_max^2 / 2)
+  const RotorSpeeds w = RotorSpeedsFor(c, p);
+  const ThrustTorques back = RotorForces(w, p);
+  EXPECT_NEAR(back.thrust, c.thrust, 1e-9);  // clamping each rotor alone lost thrust here
+  for (const double wi : w) {
+    EXPECT_GE(wi, 0.0);
+    EXPECT_LE(wi, wMax * (1 + 1e-12));
+  }
+  // The roll/pitch torque is scaled down as a whole: same direction, at the rotors' limit.
+  EXPECT_NEAR(back.torques.x() / back.torques.y(), c.torques.x() / c.torques.y(), 1e-9);
+  EXPECT_LT(back.torques.head<2>().norm(), c.torques.head<2>().norm());
+  EXPECT_LT(*std::min_element(w.begin(), w.end()), 1e-3);  // one rotor at rest: at the limit
+}
+
+TEST(Quadcopter, YawIsGivenUpBeforeRollAndPitch) {
+  QuadcopterParams p;
+  ThrustTorques c;
+  c.thrust = p.mass * p.gravity;
+  c.torques = Vec3(0.01, 0.0, 5.0);  // a feasible roll torque, an infeasible yaw torque
+  const ThrustTorques back = RotorForces(RotorSpeedsFor(c, p), p);
+  EXPECT_NEAR(back.thrust, c.thrust, 1e-9);
+  EXPECT_NEAR(back.torques.x(), 0.01, 1e-9);
+  EXPECT_GT(back.torques.z(), 0.0);
+  EXPECT_LT(back.torques.z(), 5.0);
 }
 
 TEST(Quadcopter, RollTorqueProducesRollAndSidewaysAcceleration) {
