@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -83,6 +84,28 @@ TEST(UavDemo, FollowersStayOverTheirCarsAndTheSwarmKeepsApart) {
   const auto energy = Lines(ReadFile(out + "/energy.csv"));
   EXPECT_THAT(energy[0], HasSubstr("battery_wh"));
   EXPECT_GT(energy.size(), 11u * 140u);
+}
+
+TEST(AerialSensors, SensorUavsKeepTheirDescentLimitWhileChasingTheirCars) {
+  // 50 sensor UAVs chasing their cars through turns: with each rotor clamped on its own, large
+  // attitude corrections ate the thrust and sensor-car41 sank at 4.8 m/s (seed 1, t = 4-7 s).
+  const std::string out = FreshDir();
+  const CommandResult r =
+      RunSkyroad({"run", "aerial-sensors", "--quiet", "--out=" + out, "--tech=wave", "--ues=50",
+                  "--sim-time=8", "--seed=1", "--packet-log=false", "--trajectories"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto rows = Trajectories(out + "/trajectories.csv");
+  double maxDescent = 0.0;  // from the positions, 0.1 s apart
+  int uavSamples = 0;
+  for (const auto& [key, row] : rows) {
+    if (key.second.rfind("sensor-", 0) != 0) continue;
+    ++uavSamples;
+    const auto previous = rows.find({key.first - 100, key.second});
+    if (previous != rows.end())
+      maxDescent = std::max(maxDescent, (previous->second.z - row.z) / 0.1);
+  }
+  EXPECT_GT(uavSamples, 50 * 70);
+  EXPECT_LE(maxDescent, 3.0 * 1.05) << "the default descent limit is 3 m/s";
 }
 
 TEST(UavDemo, SameSeedSameTrajectories) {
