@@ -17,13 +17,23 @@ ns3::TypeId VehicleMobilityModel::GetTypeId() {
 void VehicleMobilityModel::Bind(const Vehicle* vehicle, double antennaHeight) {
   m_vehicle = vehicle;
   m_antennaHeight = antennaHeight;
+  m_cachedStep = kNoStep;
   NotifyCourseChange();
 }
 
 ns3::Vector VehicleMobilityModel::DoGetPosition() const {
   if (!m_vehicle) return m_parking;
-  const Vec3 p = m_vehicle->PositionAt(ns3::Simulator::Now().GetSeconds());
-  return ns3::Vector(p.x(), p.y(), p.z() + m_antennaHeight);
+  // One link evaluation asks for both ends' positions several times at one instant (delay, loss,
+  // LOS condition, shadowing); the answer holds for that instant and vehicle state.
+  const ns3::Time now = ns3::Simulator::Now();
+  const double stateTime = m_vehicle->State().time;
+  if (now.GetTimeStep() != m_cachedStep || stateTime != m_cachedStateTime) {
+    const Vec3 p = m_vehicle->PositionAt(now.GetSeconds());
+    m_cachedPosition = ns3::Vector(p.x(), p.y(), p.z() + m_antennaHeight);
+    m_cachedStep = now.GetTimeStep();
+    m_cachedStateTime = stateTime;
+  }
+  return m_cachedPosition;
 }
 
 void VehicleMobilityModel::DoSetPosition(const ns3::Vector& position) {

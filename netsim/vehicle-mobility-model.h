@@ -4,6 +4,9 @@
 /// with the vehicle's velocity between them, so packets see continuous motion. Unbound (pooled,
 /// idle) nodes stay at a parking position far outside the map.
 
+#include <cstdint>
+#include <limits>
+
 #include <ns3/mobility-model.h>
 
 #include "core/vehicle.h"
@@ -27,9 +30,15 @@ class VehicleMobilityModel : public ns3::MobilityModel {
   void DoSetPosition(const ns3::Vector& position) override;
   ns3::Vector DoGetVelocity() const override;
 
+  static constexpr std::int64_t kNoStep = std::numeric_limits<std::int64_t>::min();
+
   const Vehicle* m_vehicle = nullptr;
   double m_antennaHeight = 0.0;  // [m]
   ns3::Vector m_parking;
+  // The last position asked for: the simulator time step and the vehicle state it was computed at.
+  mutable std::int64_t m_cachedStep = kNoStep;
+  mutable double m_cachedStateTime = 0.0;
+  mutable ns3::Vector m_cachedPosition;
 };
 
 }  // namespace skyroad
