@@ -8,9 +8,14 @@
 #     marginal cost of SIM seconds (a run of SIM + 0.5 s minus one of 0.5 s), and the exponent
 #     of a least-squares fit cost ~ cars^k;
 #  2b. the same at constant density: maps whose area grows with the cars (about 22 per km^2);
+#  2c. at constant density, this binary only: the pruned 802.11p channel against ns-3's
+#     YansWifiChannel (--pruned-channel=false), and the pairs in range from run.json (evaluated,
+#     above the culling threshold, received, within --max-range) with their exponents;
 #  3. culling: PDR per distance bin with and without --culling on the same seeds.
 # usage: BASE=build-base/keep/skyroad bench/scale-bench.sh [REPEATS] [SIM]   SECTIONS="2b 3"
-#   runs a subset (default "1 2 2b 3")
+#   runs a subset (default "1 2 2b 3"; 2c only when asked). PIN_CPU=1 runs every process on that
+#   core (taskset): on a virtual machine whose cores differ in speed, interleaving alone is not
+#   enough.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${BUILD:-$here/build}
@@ -25,7 +30,8 @@ median() { sort -n | awk '{a[NR]=$1} END {print (NR % 2) ? a[(NR+1)/2] : (a[NR/2
 cpu() {  # BINARY ARGS... : CPU seconds of the whole process
   local bin=$1
   shift
-  /usr/bin/time -f "%U %S" -o "$work/time" "$bin" run v2v-broadcast --quiet "$@" >/dev/null
+  /usr/bin/time -f "%U %S" -o "$work/time" ${PIN_CPU:+taskset -c "$PIN_CPU"} "$bin" run \
+    v2v-broadcast --quiet "$@" >/dev/null
   awk '{print $1 + $2}' "$work/time"
 }
 
@@ -69,6 +75,19 @@ demand() {  # N GRID_DIR: a .sumocfg with N cars spread over the network at t = 
   echo "$cfg"
 }
 
+exponents() {  # FILE NAME...: the least-squares k of value ~ cars^k for each column after the first
+  /usr/bin/python3 - "$@" <<'PY'
+import math, sys
+rows = [list(map(float, l.split())) for l in open(sys.argv[1])]
+def slope(col):
+    xs = [math.log(r[0]) for r in rows]; ys = [math.log(max(r[col], 1e-3)) for r in rows]
+    mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
+    return sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)
+print("\nGrowth exponent k (cost ~ cars^k): "
+      + ", ".join(f"{n} {slope(i + 1):.2f}" for i, n in enumerate(sys.argv[2:])) + "\n")
+PY
+}
+
 growth() {  # TITLE then N:GRID_DIR pairs: one table row per car count, then the fitted exponent
   echo "## $1"
   shift
@@ -105,16 +124,7 @@ growth() {  # TITLE then N:GRID_DIR pairs: one table row per car count, then the
     echo "$n $before $after $off" >>"$work/growth"
     echo "| $n | $size | $before | $after | $off | $(awk "BEGIN {printf \"%.2f\", $before / $after}") |"
   done
-  /usr/bin/python3 - "$work/growth" <<'PY'
-import math, sys
-rows = [list(map(float, l.split())) for l in open(sys.argv[1])]
-def slope(col):
-    xs = [math.log(r[0]) for r in rows]; ys = [math.log(max(r[col], 1e-3)) for r in rows]
-    mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
-    return sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)
-print(f"\nGrowth exponent k (cost ~ cars^k): before {slope(1):.2f}, after {slope(2):.2f}, "
-      f"after with culling off {slope(3):.2f}\n")
-PY
+  exponents "$work/growth" before after "after with culling off"
 }
 
 if [[ " $sections " == *" 2 "* ]]; then
@@ -133,6 +143,37 @@ if [[ " $sections " == *" 2b "* ]]; then
   done
   growth "2b. Growth with the cars at constant density (map area grows with the cars, marginal CPU of $sim simulated seconds)" \
     "${pairs[@]}"
+fi
+
+if [[ " $sections " == *" 2c "* ]]; then
+  echo "## 2c. Pruned channel and pairs in range at constant density (marginal CPU of $sim simulated seconds)"
+  echo
+  echo "| cars | pruned channel [s] | ns-3's YansWifiChannel [s] | pruned / ns-3 | pairs evaluated | above the culling threshold | received pairs | pairs within --max-range |"
+  echo "|---|---|---|---|---|---|---|---|"
+  : >"$work/pairs"
+  for spec in 50:15:8 100:21:11 200:29:15 400:41:21; do
+    IFS=: read -r n nx ny <<<"$spec"
+    cfg=$(demand "$n" "$(map "$nx" "$ny")")
+    declare -A c=()
+    for ((r = 0; r < repeats; r++)); do
+      for v in true false; do
+        long=$(cpu "$new" --sumo-config="$cfg" --sim-time=$(awk "BEGIN {print $sim + 0.5}") \
+          --packet-log=false --pruned-channel=$v --out="$work/c-$v")
+        short=$(cpu "$new" --sumo-config="$cfg" --sim-time=0.5 --packet-log=false \
+          --pruned-channel=$v --out="$work/s")
+        c[$v]+="$(awk "BEGIN {print $long - $short}") "
+      done
+    done
+    pruned=$(echo ${c[true]} | tr ' ' '\n' | median)
+    plain=$(echo ${c[false]} | tr ' ' '\n' | median)
+    unset c
+    pairs=$(/usr/bin/python3 -c "import json,sys; s=json.load(open(sys.argv[1]))['summary']; print(s['links_evaluated'], s['links_evaluated'] - s['links_culled'], s['received_pairs'], s['receiver_pairs_within_range'])" "$work/c-true/run.json")
+    echo "$n $pruned $plain $pairs" >>"$work/pairs"
+    read -r ev above got near <<<"$pairs"
+    echo "| $n | $pruned | $plain | $(awk "BEGIN {printf \"%.2f\", $pruned / $plain}") | $ev | $above | $got | $near |"
+  done
+  exponents "$work/pairs" "pruned channel" "ns-3's channel" "pairs evaluated" \
+    "above the culling threshold" "received pairs" "pairs within --max-range"
 fi
 
 [[ " $sections " == *" 3 "* ]] || exit 0
