@@ -6,8 +6,8 @@
 /// RxGain) is below the PHY's RxSensitivity scaled to the frame's width. With hundreds of cars
 /// most pairs are far below that level (MeanPowerCullingLossModel returns -1000 dBm for them), and
 /// their events (allocation, a scheduler insert and removal, the dispatch) are a large share of a
-/// run. PrunedYansWifiChannel::Send makes the same per-receiver calls in the same order (channel
-/// number, propagation delay, loss) and applies Receive's test when the frame is sent: the
+/// run. PrunedYansWifiChannel::SendPruned makes the same per-receiver calls in the same order
+/// (channel number, propagation delay, loss) and applies Receive's test when the frame is sent: the
 /// receptions it schedules are exactly those Receive would process, at the same times and in the
 /// same order, so results are byte-identical to YansWifiChannel's. It also looks up each
 /// receiver's mobility model and node id once instead of once per frame.

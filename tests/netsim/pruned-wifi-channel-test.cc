@@ -26,7 +26,7 @@ namespace skyroad {
 namespace {
 
 // Along a line: 20 dBm over log-distance (exponent 3) gives -78 dBm at 50 m (decoded), -104 dBm
-// (the drop level) near 400 m and below the -124 dBm culling threshold beyond 1.9 km.
+// (the drop level) near 380 m and below the -124 dBm culling threshold beyond 1.75 km.
 constexpr double kPositionsM[] = {0, 50, 100, 150, 300, 450, 700, 1000, 1500, 2500, 4000};
 constexpr int kNodes = sizeof(kPositionsM) / sizeof(kPositionsM[0]);
 constexpr int kFramesEach = 5;

@@ -69,7 +69,7 @@ TEST(Quadcopter, InfeasibleTorquesKeepTheThrustAndTheirDirection) {
   const double wMax = p.MaxRotorSpeed();
   ThrustTorques c;
   c.thrust = p.mass * p.gravity;     // hover
-  c.torques = Vec3(2.0, -1.2, 0.0);  // 4x what the rotors give at hover thrust (l k w_max^2 / 2)
+  c.torques = Vec3(2.0, -1.2, 0.0);  // about 4x the most roll torque at hover, l k w_max^2
   const RotorSpeeds w = RotorSpeedsFor(c, p);
   const ThrustTorques back = RotorForces(w, p);
   EXPECT_NEAR(back.thrust, c.thrust, 1e-9);  // clamping each rotor alone lost thrust here
