@@ -20,7 +20,7 @@ ns3::TypeId PrunedYansWifiChannel::GetTypeId() {
 }
 NS_OBJECT_ENSURE_REGISTERED(PrunedYansWifiChannel);
 
-const std::vector<PrunedYansWifiChannel::Receiver>& PrunedYansWifiChannel::Receivers() const {
+void PrunedYansWifiChannel::AddAttachedReceivers() const {
   for (std::size_t i = m_receivers.size(); i < GetNDevices(); ++i) {
     auto device = ns3::DynamicCast<ns3::WifiNetDevice>(GetDevice(i));
     auto phy = device ? ns3::DynamicCast<ns3::YansWifiPhy>(device->GetPhy()) : nullptr;
@@ -29,7 +29,6 @@ const std::vector<PrunedYansWifiChannel::Receiver>& PrunedYansWifiChannel::Recei
     m_receivers.push_back(
         Receiver{phy, nullptr, device->GetNode() ? device->GetNode()->GetId() : 0xffffffffu});
   }
-  return m_receivers;
 }
 
 void PrunedYansWifiChannel::SendPruned(ns3::Ptr<ns3::YansWifiPhy> sender,
@@ -46,12 +45,11 @@ void PrunedYansWifiChannel::SendPruned(ns3::Ptr<ns3::YansWifiPhy> sender,
   const std::uint8_t channelNumber = sender->GetChannelNumber();
   // YansWifiChannel::Receive's drop level, with the width of this frame.
   const double widthDb = ns3::RatioToDb(ppdu->GetTransmissionChannelWidth() / 20.0);
-  for (const Receiver& r : Receivers()) {
+  AddAttachedReceivers();
+  for (Receiver& r : m_receivers) {
     if (r.phy == sender || r.phy->GetChannelNumber() != channelNumber) continue;
     ++m_offered;
-    if (!r.mobility) {
-      const_cast<Receiver&>(r).mobility = r.phy->GetMobility()->GetObject<ns3::MobilityModel>();
-    }
+    if (!r.mobility) r.mobility = r.phy->GetMobility()->GetObject<ns3::MobilityModel>();
     const ns3::Time delay = m_delay->GetDelay(senderMobility, r.mobility);
     const double rxPowerDbm = m_loss->CalcRxPower(txPowerDbm, senderMobility, r.mobility);
     if (rxPowerDbm + r.phy->GetRxGain() < r.phy->GetRxSensitivity() + widthDb) continue;

@@ -45,9 +45,9 @@ class PrunedYansWifiChannel : public ns3::YansWifiChannel {
     ns3::Ptr<ns3::MobilityModel> mobility;  // looked up at its first frame
     std::uint32_t context = 0xffffffff;     // its node id (ns-3's context for a PHY without one)
   };
-  /// The PHYs attached to the channel (YansWifiChannel keeps its list private: taken from its
-  /// devices, in attachment order, whenever PHYs were attached since the last frame).
-  const std::vector<Receiver>& Receivers() const;
+  /// Appends the PHYs attached since the last frame to m_receivers (YansWifiChannel keeps its
+  /// list private: they are taken from its devices, in attachment order).
+  void AddAttachedReceivers() const;
   static void Receive(ns3::Ptr<ns3::YansWifiPhy> phy, ns3::Ptr<const ns3::WifiPpdu> ppdu,
                       double rxPowerDbm);
 
